@@ -1,0 +1,36 @@
+# The DVP PatchMatch kernel: shared per-pixel code (*.h), the CPU and CUDA
+# backends, and the controller over a COLMAP workspace.
+set(_kernel_sources
+  backend.h backend_cpu.cc
+  dvp_patch_match.h dvp_patch_match.cc
+  image_pyramid.h image_pyramid.cc
+  patch_match_options.h patch_match_options.cc
+  problem_config.h problem_config.cc)
+if(DVP_CUDA_ENABLED)
+  list(APPEND _kernel_sources backend_cuda.cu)
+else()
+  list(APPEND _kernel_sources backend_no_cuda.cc)
+endif()
+add_library(colmap_dvp_kernel STATIC ${_kernel_sources})
+target_include_directories(colmap_dvp_kernel PUBLIC "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(colmap_dvp_kernel PUBLIC colmap_mvs colmap_sensor colmap_util)
+find_package(OpenMP REQUIRED)
+target_link_libraries(colmap_dvp_kernel PRIVATE OpenMP::OpenMP_CXX)
+if(DVP_CUDA_ENABLED)
+  find_package(CUDAToolkit REQUIRED)
+  target_link_libraries(colmap_dvp_kernel PUBLIC CUDA::cudart)
+  set_target_properties(colmap_dvp_kernel PROPERTIES
+    CUDA_ARCHITECTURES "${DVP_KERNEL_CUDA_ARCHITECTURES}")
+  target_compile_options(colmap_dvp_kernel PRIVATE
+    $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr -lineinfo>)
+endif()
+
+if(DVP_TESTS_ENABLED)
+  dvp_add_test(dvp_kernel_math_test
+    SRCS pixel_math_test.cc matching_cost_test.cc epipolar_test.cc anchors_test.cc
+         view_selection_test.cc
+    LINK_LIBS colmap_dvp_kernel)
+  dvp_add_test(dvp_kernel_backend_test
+    SRCS backend_test.cc
+    LINK_LIBS colmap_dvp_kernel)
+endif()

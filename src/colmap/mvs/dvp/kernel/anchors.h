@@ -1,0 +1,204 @@
+// Deformable PatchMatch: reliable/unreliable pixels, the anchor search, the
+// depth-edge filter S' = {s in S | s in R_p}, and the plane through the
+// anchors.
+#pragma once
+
+#include "colmap/mvs/dvp/kernel/epipolar.h"
+#include "colmap/mvs/dvp/kernel/matching_cost.h"
+#include "colmap/mvs/dvp/kernel/pass_context.h"
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+
+// Cost of a plane in one view with a regular (non-deformable) patch.
+DVP_HD float RegularViewCost(const PassContext& ctx, const RefPatch& patch, int j,
+                             const Plane& plane, float u, float v) {
+  const float c = PlaneOffset(ctx.K, plane, u, v);
+  if (!(c > 0)) return kMaxCost;
+  const SourceView& view = ctx.views[j];
+  const Homography H = PlaneHomography(ctx.K, view.K, view.src_from_ref, plane.n, c);
+  return PatchCost(patch, view.image, H);
+}
+
+// APD-style reliability: sweep the depth along the epipolar line of the
+// selected view with the widest baseline (+-reliability_range px, same
+// normal) and call the pixel reliable when its cost curve has one clear
+// minimum at the current depth: a low cost there, and every hypothesis at
+// least 6 px away costs clearly more. Textureless pixels have flat curves
+// (or no valid patch at all) and come out unreliable.
+DVP_HD bool ClassifyReliable(const PassContext& ctx, int x, int y) {
+  const int idx = PixelIndex(ctx, x, y);
+  const KernelParams& p = ctx.params;
+  const Plane plane = ctx.state.planes[idx];
+  const uint32_t mask = ctx.state.view_masks[idx];
+  if (!(plane.depth > 0) || mask == 0) return false;
+  RefPatch patch;
+  GatherRefPatch(ctx.ref, x, y, p.patch_radius, p.patch_step, p.sigma_color, p.sigma_spatial,
+                 &patch);
+  if (!patch.valid) return false;
+  const float u = static_cast<float>(x), v = static_cast<float>(y);
+
+  // The view whose epipolar line moves fastest with depth.
+  int sweep_view = -1;
+  float best_speed = 0;
+  for (int j = 0; j < ctx.num_views; ++j) {
+    if (!((mask >> j) & 1u)) continue;
+    const EpipolarRay e = MakeEpipolarRay(ctx.K, ctx.views[j].K, ctx.views[j].src_from_ref, u, v);
+    float u0, v0, u1, v1;
+    if (!EpipolarPoint(e, plane.depth, &u0, &v0) ||
+        !EpipolarPoint(e, plane.depth * 1.01f, &u1, &v1)) {
+      continue;
+    }
+    const float speed = (u1 - u0) * (u1 - u0) + (v1 - v0) * (v1 - v0);
+    if (speed > best_speed) {
+      best_speed = speed;
+      sweep_view = j;
+    }
+  }
+  if (sweep_view < 0) return false;
+  const SourceView& sv = ctx.views[sweep_view];
+  const EpipolarRay e = MakeEpipolarRay(ctx.K, sv.K, sv.src_from_ref, u, v);
+
+  float centre_cost = kMaxCost;
+  float far_min = kMaxCost;
+  const int n = p.reliability_samples < 3 ? 3 : p.reliability_samples;
+  for (int s = 0; s < n; ++s) {
+    const float shift = -p.reliability_range + 2.0f * p.reliability_range * s / (n - 1);
+    const bool centre = fabsf(shift) < 1e-3f;
+    const float depth = centre ? plane.depth : EpipolarShiftDepth(e, plane.depth, shift);
+    if (!(depth > 0)) continue;
+    Plane h = plane;
+    h.depth = depth;
+    float sum = 0;
+    int num = 0;
+    for (int j = 0; j < ctx.num_views; ++j) {
+      if (!((mask >> j) & 1u)) continue;
+      sum += RegularViewCost(ctx, patch, j, h, u, v);
+      ++num;
+    }
+    const float cost = num > 0 ? sum / num : kMaxCost;
+    if (centre) {
+      centre_cost = cost;
+    } else if (fabsf(shift) >= 6.0f && cost < far_min) {
+      far_min = cost;
+    }
+  }
+  return centre_cost <= p.reliable_max_cost && far_min - centre_cost >= p.reliable_margin;
+}
+
+// Least-squares plane through the anchors' current 3D points. A 3D plane is
+// linear in inverse depth over the image, 1/z = a u + b v + c, so the fit is
+// a 3x3 linear solve. Returns false for degenerate anchor layouts.
+DVP_HD bool FitInverseDepthPlane(const Intrinsics& K, const float* us, const float* vs,
+                                 const float* depths, int n, float u, float v, Plane* plane) {
+  if (n < 3) return false;
+  // Normal equations, centred on the pixel for conditioning.
+  double S[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  double r[3] = {0, 0, 0};
+  for (int i = 0; i < n; ++i) {
+    if (!(depths[i] > 0)) return false;
+    const double q[3] = {us[i] - u, vs[i] - v, 1.0};
+    const double w = 1.0 / depths[i];
+    for (int a = 0; a < 3; ++a) {
+      for (int b = 0; b < 3; ++b) S[a][b] += q[a] * q[b];
+      r[a] += q[a] * w;
+    }
+  }
+  const double det = S[0][0] * (S[1][1] * S[2][2] - S[1][2] * S[2][1]) -
+                     S[0][1] * (S[1][0] * S[2][2] - S[1][2] * S[2][0]) +
+                     S[0][2] * (S[1][0] * S[2][1] - S[1][1] * S[2][0]);
+  if (fabs(det) < 1e-9) return false;
+  double sol[3];
+  for (int k = 0; k < 3; ++k) {
+    double M[3][3];
+    for (int a = 0; a < 3; ++a) {
+      for (int b = 0; b < 3; ++b) M[a][b] = (b == k) ? r[a] : S[a][b];
+    }
+    sol[k] = (M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+              M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+              M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0])) /
+             det;
+  }
+  const float a = static_cast<float>(sol[0]);
+  const float b = static_cast<float>(sol[1]);
+  const float c = static_cast<float>(sol[2]);  // inverse depth at (u, v)
+  if (!(c > 0)) return false;
+  // 1/z = a (u' - u) + b (v' - v) + c. With ray = ((u'-cx)/fx, (v'-cy)/fy, 1)
+  // and the plane n . X = -c0, 1/z = -(n . ray) / c0, so n is proportional
+  // to (a fx, b fy, c + a (cx - u) + b (cy - v)) up to sign.
+  Vec3 normal = Normalized(MakeVec3(a * K.fx, b * K.fy, c + a * (K.cx - u) + b * (K.cy - v)));
+  const Vec3 ray = PixelRay(K, u, v);
+  if (Dot(normal, ray) > 0) normal = -normal;
+  if (fabsf(Dot(normal, Normalized(ray))) < 0.05f) return false;  // grazing plane
+  plane->n = normal;
+  plane->depth = 1.0f / c;
+  return true;
+}
+
+// Anchor search for an unreliable pixel: in each of 8 sectors around p,
+// walk outwards (radii 2, 4, 8, 16, 32, then +25 px) and take, at the first
+// radius that has any, the reliable pixel of lowest cost among a few jittered
+// tries. With the depth-edge aligned prior, anchors outside p's homogeneous
+// area are then dropped (S'). A pixel on a prior boundary (label -1) belongs
+// to no area, so its anchors are kept unfiltered.
+DVP_HD void SearchAnchors(const PassContext& ctx, int x, int y) {
+  const int idx = PixelIndex(ctx, x, y);
+  const KernelParams& p = ctx.params;
+  int16_t* anchors = ctx.state.anchors + 2 * kNumAnchors * idx;
+  ctx.state.num_anchors[idx] = 0;
+  ctx.state.anchor_planes[idx].depth = -1.0f;
+  if (!p.use_anchors || ctx.state.reliable[idx]) return;
+
+  Rng rng = PixelRng(ctx, x, y, RngStream::kAnchors);
+  const float kSector = 0.785398163f;  // 45 degrees
+  const float rotation = kSector * rng.Uniform();
+  const float own_label = LabelAt(ctx, x, y);
+  const bool filter = p.edge_aligned_anchors && ctx.state.labels != nullptr && own_label >= 0;
+
+  float us[kNumAnchors], vs[kNumAnchors], ds[kNumAnchors];
+  int num = 0;
+  for (int k = 0; k < kNumAnchors; ++k) {
+    const float theta0 = rotation + k * kSector;
+    int best_x = -1, best_y = -1;
+    float best_cost = 1e30f;
+    for (int step = 0;; ++step) {
+      const float radius = step < 5 ? static_cast<float>(2 << step) : 32.0f + 25.0f * (step - 4);
+      if (radius > p.anchor_max_radius) break;
+      for (int t = 0; t < p.anchor_tries; ++t) {
+        const float theta = theta0 + kSector * (rng.Uniform() - 0.5f);
+        const float r = radius * (0.75f + 0.5f * rng.Uniform());
+        const int ax = static_cast<int>(floorf(x + r * cosf(theta) + 0.5f));
+        const int ay = static_cast<int>(floorf(y + r * sinf(theta) + 0.5f));
+        if (!InImage(ctx, ax, ay) || (ax == x && ay == y)) continue;
+        const int a = PixelIndex(ctx, ax, ay);
+        if (!ctx.state.reliable[a]) continue;
+        if (ctx.state.costs[a] < best_cost) {
+          best_cost = ctx.state.costs[a];
+          best_x = ax;
+          best_y = ay;
+        }
+      }
+      if (best_x >= 0) break;
+    }
+    if (best_x < 0) continue;
+    if (filter && LabelAt(ctx, best_x, best_y) != own_label) continue;  // S'
+    anchors[2 * num] = static_cast<int16_t>(best_x);
+    anchors[2 * num + 1] = static_cast<int16_t>(best_y);
+    us[num] = static_cast<float>(best_x);
+    vs[num] = static_cast<float>(best_y);
+    ds[num] = ctx.state.planes[PixelIndex(ctx, best_x, best_y)].depth;
+    ++num;
+  }
+  ctx.state.num_anchors[idx] = static_cast<uint8_t>(num);
+  Plane plane;
+  if (FitInverseDepthPlane(ctx.K, us, vs, ds, num, static_cast<float>(x), static_cast<float>(y),
+                           &plane) &&
+      plane.depth >= p.depth_min && plane.depth <= p.depth_max) {
+    ctx.state.anchor_planes[idx] = plane;
+  }
+}
+
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap

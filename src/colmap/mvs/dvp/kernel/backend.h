@@ -1,0 +1,65 @@
+// The interface between the controller and the two backends (CUDA, CPU):
+// one PatchMatch pass over one reference image at one scale.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "colmap/mvs/dvp/kernel/pass_context.h"
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+
+struct HostImage {
+  int width = 0;
+  int height = 0;
+  std::vector<float> data;  // row-major; empty when absent
+  bool Empty() const { return data.empty(); }
+};
+
+struct PassSource {
+  const HostImage* image = nullptr;
+  Intrinsics K;
+  Rigid src_from_ref;
+  Rigid ref_from_src;
+  const HostImage* depth = nullptr;  // nullptr or empty: none
+};
+
+struct PassProblem {
+  const HostImage* ref_image = nullptr;
+  Intrinsics K;
+  std::vector<PassSource> sources;
+  const HostImage* labels = nullptr;  // nullptr or empty: no prior
+  // Initial planes (size width * height); ignored when random_init.
+  const std::vector<Plane>* init_planes = nullptr;
+  bool random_init = true;
+  KernelParams params;
+  int num_iterations = 3;
+};
+
+struct PassResult {
+  std::vector<Plane> planes;
+  std::vector<float> costs;
+  std::vector<float> filtered_depth;  // 0 = rejected by the final filter
+  std::vector<uint8_t> reliable;
+};
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  virtual std::string Name() const = 0;
+  virtual PassResult RunPass(const PassProblem& problem) = 0;
+};
+
+std::unique_ptr<Backend> CreateCpuBackend(int num_threads);
+
+// Number of usable CUDA devices; 0 when built without CUDA or none present.
+int NumCudaDevices();
+// Throws std::runtime_error when CUDA is unavailable.
+std::unique_ptr<Backend> CreateCudaBackend(int gpu_index);
+
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap

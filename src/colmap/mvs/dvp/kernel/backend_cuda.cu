@@ -1,0 +1,294 @@
+// The CUDA backend: thin launchers of the shared per-pixel code, one thread a
+// pixel. Device-only tuning belongs here, behind the shared core.
+#include <cuda_runtime.h>
+
+#include <sstream>
+#include <stdexcept>
+
+#include "colmap/mvs/dvp/kernel/backend.h"
+#include "colmap/mvs/dvp/kernel/pass_schedule.h"
+#include "colmap/mvs/dvp/kernel/pixel_update.h"
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+namespace {
+
+// Thrown for cudaErrorMemoryAllocation so the controller can name the image
+// size and suggest max_image_size.
+class CudaOutOfMemory : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+void Check(cudaError_t err, const char* what) {
+  if (err == cudaSuccess) return;
+  std::ostringstream msg;
+  msg << "CUDA error in " << what << ": " << cudaGetErrorString(err);
+  if (err == cudaErrorMemoryAllocation) throw CudaOutOfMemory(msg.str());
+  throw std::runtime_error(msg.str());
+}
+
+template <class T>
+class DeviceBuffer {
+ public:
+  DeviceBuffer() = default;
+  explicit DeviceBuffer(size_t n) { Allocate(n); }
+  ~DeviceBuffer() {
+    if (ptr_ != nullptr) cudaFree(ptr_);
+  }
+  DeviceBuffer(const DeviceBuffer&) = delete;
+  DeviceBuffer& operator=(const DeviceBuffer&) = delete;
+  void Allocate(size_t n) {
+    size_ = n;
+    Check(cudaMalloc(&ptr_, sizeof(T) * (n > 0 ? n : 1)), "cudaMalloc");
+  }
+  void Upload(const T* host, size_t n) {
+    Check(cudaMemcpy(ptr_, host, sizeof(T) * n, cudaMemcpyHostToDevice), "upload");
+  }
+  void Download(T* host, size_t n) const {
+    Check(cudaMemcpy(host, ptr_, sizeof(T) * n, cudaMemcpyDeviceToHost), "download");
+  }
+  void Fill(const T& value) {
+    std::vector<T> host(size_, value);
+    Upload(host.data(), size_);
+  }
+  T* get() const { return ptr_; }
+
+ private:
+  T* ptr_ = nullptr;
+  size_t size_ = 0;
+};
+
+constexpr int kBlockX = 16;
+constexpr int kBlockY = 8;
+
+__global__ void InitKernel(PassContext ctx, bool random_init) {
+  const int x = blockIdx.x * blockDim.x + threadIdx.x;
+  const int y = blockIdx.y * blockDim.y + threadIdx.y;
+  if (x < ctx.ref.width && y < ctx.ref.height) InitPixel(ctx, x, y, random_init);
+}
+
+__global__ void ClassifyKernel(PassContext ctx) {
+  const int x = blockIdx.x * blockDim.x + threadIdx.x;
+  const int y = blockIdx.y * blockDim.y + threadIdx.y;
+  if (x < ctx.ref.width && y < ctx.ref.height) {
+    ctx.state.reliable[PixelIndex(ctx, x, y)] = ClassifyReliable(ctx, x, y) ? 1 : 0;
+  }
+}
+
+__global__ void AnchorKernel(PassContext ctx) {
+  const int x = blockIdx.x * blockDim.x + threadIdx.x;
+  const int y = blockIdx.y * blockDim.y + threadIdx.y;
+  if (x < ctx.ref.width && y < ctx.ref.height) SearchAnchors(ctx, x, y);
+}
+
+// Threads cover one checkerboard colour: thread column i of row y is pixel
+// x = 2 i + ((y + colour) mod 2).
+__global__ void UpdateKernel(PassContext ctx) {
+  const int y = blockIdx.y * blockDim.y + threadIdx.y;
+  const int x = 2 * (blockIdx.x * blockDim.x + threadIdx.x) + ((y + ctx.params.color) & 1);
+  if (x < ctx.ref.width && y < ctx.ref.height) UpdatePixel(ctx, x, y);
+}
+
+__global__ void FilterKernel(PassContext ctx, float* depth) {
+  const int x = blockIdx.x * blockDim.x + threadIdx.x;
+  const int y = blockIdx.y * blockDim.y + threadIdx.y;
+  if (x < ctx.ref.width && y < ctx.ref.height) {
+    depth[PixelIndex(ctx, x, y)] = FilteredDepth(ctx, x, y);
+  }
+}
+
+class CudaExecutor {
+ public:
+  explicit CudaExecutor(const PassProblem& problem) {
+    const HostImage& ref = *problem.ref_image;
+    width_ = ref.width;
+    height_ = ref.height;
+    const size_t n = static_cast<size_t>(width_) * height_;
+    ref_.Allocate(n);
+    ref_.Upload(ref.data.data(), n);
+    planes_.Allocate(n);
+    if (!problem.random_init && problem.init_planes != nullptr) {
+      if (problem.init_planes->size() != n) throw std::invalid_argument("init planes size");
+      planes_.Upload(problem.init_planes->data(), n);
+    } else {
+      planes_.Fill(Plane());
+    }
+    costs_.Allocate(n);
+    masks_.Allocate(n);
+    masks_.Fill(0u);
+    reliable_.Allocate(n);
+    reliable_.Fill(1);
+    anchors_.Allocate(n * 2 * kNumAnchors);
+    num_anchors_.Allocate(n);
+    num_anchors_.Fill(0);
+    anchor_planes_.Allocate(n);
+    Plane none;
+    none.depth = -1;
+    anchor_planes_.Fill(none);
+    depth_.Allocate(n);
+    if (problem.labels != nullptr && !problem.labels->Empty()) {
+      labels_.Allocate(n);
+      labels_.Upload(problem.labels->data.data(), n);
+      ctx_.state.labels = labels_.get();
+    }
+
+    const size_t num_views = problem.sources.size();
+    src_images_.resize(num_views);
+    src_depths_.resize(num_views);
+    std::vector<SourceView> views(num_views);
+    for (size_t j = 0; j < num_views; ++j) {
+      const PassSource& s = problem.sources[j];
+      const size_t ns = static_cast<size_t>(s.image->width) * s.image->height;
+      src_images_[j] = std::make_unique<DeviceBuffer<float>>(ns);
+      src_images_[j]->Upload(s.image->data.data(), ns);
+      SourceView& v = views[j];
+      v.image = ImageView{src_images_[j]->get(), s.image->width, s.image->height};
+      v.K = s.K;
+      v.src_from_ref = s.src_from_ref;
+      v.ref_from_src = s.ref_from_src;
+      if (s.depth != nullptr && !s.depth->Empty()) {
+        const size_t nd = static_cast<size_t>(s.depth->width) * s.depth->height;
+        src_depths_[j] = std::make_unique<DeviceBuffer<float>>(nd);
+        src_depths_[j]->Upload(s.depth->data.data(), nd);
+        v.depth = ImageView{src_depths_[j]->get(), s.depth->width, s.depth->height};
+      }
+    }
+    views_.Allocate(num_views);
+    views_.Upload(views.data(), num_views);
+
+    ctx_.ref = ImageView{ref_.get(), width_, height_};
+    ctx_.K = problem.K;
+    ctx_.views = views_.get();
+    ctx_.num_views = static_cast<int>(num_views);
+    ctx_.state.planes = planes_.get();
+    ctx_.state.costs = costs_.get();
+    ctx_.state.view_masks = masks_.get();
+    ctx_.state.reliable = reliable_.get();
+    ctx_.state.anchors = anchors_.get();
+    ctx_.state.num_anchors = num_anchors_.get();
+    ctx_.state.anchor_planes = anchor_planes_.get();
+  }
+
+  void Init(const KernelParams& params, bool random_init) {
+    ctx_.params = params;
+    InitKernel<<<Grid(width_), Block()>>>(ctx_, random_init);
+    Sync("init");
+  }
+  void Classify(const KernelParams& params) {
+    ctx_.params = params;
+    ClassifyKernel<<<Grid(width_), Block()>>>(ctx_);
+    Sync("classify");
+  }
+  void SearchAnchors(const KernelParams& params) {
+    ctx_.params = params;
+    AnchorKernel<<<Grid(width_), Block()>>>(ctx_);
+    Sync("anchor search");
+  }
+  void Update(const KernelParams& params) {
+    ctx_.params = params;
+    UpdateKernel<<<Grid((width_ + 1) / 2), Block()>>>(ctx_);
+    Sync("update");
+  }
+  void Filter(const KernelParams& params) {
+    ctx_.params = params;
+    FilterKernel<<<Grid(width_), Block()>>>(ctx_, depth_.get());
+    Sync("filter");
+  }
+
+  PassResult TakeResult() {
+    const size_t n = static_cast<size_t>(width_) * height_;
+    PassResult result;
+    result.planes.resize(n);
+    planes_.Download(result.planes.data(), n);
+    result.costs.resize(n);
+    costs_.Download(result.costs.data(), n);
+    result.filtered_depth.resize(n);
+    depth_.Download(result.filtered_depth.data(), n);
+    result.reliable.resize(n);
+    reliable_.Download(result.reliable.data(), n);
+    return result;
+  }
+
+ private:
+  dim3 Block() const { return dim3(kBlockX, kBlockY); }
+  dim3 Grid(int columns) const {
+    return dim3((columns + kBlockX - 1) / kBlockX, (height_ + kBlockY - 1) / kBlockY);
+  }
+  void Sync(const char* what) {
+    Check(cudaGetLastError(), what);
+    Check(cudaDeviceSynchronize(), what);
+  }
+
+  int width_ = 0, height_ = 0;
+  DeviceBuffer<float> ref_;
+  DeviceBuffer<Plane> planes_;
+  DeviceBuffer<float> costs_;
+  DeviceBuffer<uint32_t> masks_;
+  DeviceBuffer<uint8_t> reliable_;
+  DeviceBuffer<int16_t> anchors_;
+  DeviceBuffer<uint8_t> num_anchors_;
+  DeviceBuffer<Plane> anchor_planes_;
+  DeviceBuffer<float> depth_;
+  DeviceBuffer<float> labels_;
+  DeviceBuffer<SourceView> views_;
+  std::vector<std::unique_ptr<DeviceBuffer<float>>> src_images_;
+  std::vector<std::unique_ptr<DeviceBuffer<float>>> src_depths_;
+  PassContext ctx_;
+};
+
+class CudaBackend : public Backend {
+ public:
+  explicit CudaBackend(int gpu_index) : gpu_index_(gpu_index) {
+    Check(cudaSetDevice(gpu_index_), "cudaSetDevice");
+  }
+  std::string Name() const override { return "cuda:" + std::to_string(gpu_index_); }
+  PassResult RunPass(const PassProblem& problem) override {
+    Check(cudaSetDevice(gpu_index_), "cudaSetDevice");
+    try {
+      CudaExecutor exec(problem);
+      RunPassSchedule(&exec, problem.params, problem.random_init, problem.num_iterations);
+      return exec.TakeResult();
+    } catch (const CudaOutOfMemory& e) {
+      std::ostringstream msg;
+      msg << "GPU " << gpu_index_ << " ran out of memory for a " << problem.ref_image->width
+          << "x" << problem.ref_image->height << " image with " << problem.sources.size()
+          << " source images (" << e.what()
+          << "). Lower --DvpPatchMatchStereo.max_image_size or the number of source "
+             "images in stereo/patch-match.cfg.";
+      throw std::runtime_error(msg.str());
+    }
+  }
+
+ private:
+  int gpu_index_;
+};
+
+}  // namespace
+
+int NumCudaDevices() {
+  int count = 0;
+  if (cudaGetDeviceCount(&count) != cudaSuccess) {
+    cudaGetLastError();  // clear the sticky "no device" error
+    return 0;
+  }
+  return count;
+}
+
+std::unique_ptr<Backend> CreateCudaBackend(int gpu_index) {
+  const int count = NumCudaDevices();
+  if (count == 0) {
+    throw std::runtime_error(
+        "No CUDA device found. Use --DvpPatchMatchStereo.backend cpu to run on the CPU.");
+  }
+  if (gpu_index < 0 || gpu_index >= count) {
+    throw std::runtime_error("GPU index " + std::to_string(gpu_index) + " is not present: " +
+                             std::to_string(count) + " CUDA device(s) found.");
+  }
+  return std::make_unique<CudaBackend>(gpu_index);
+}
+
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap

@@ -1,0 +1,113 @@
+// One pass of each backend on an analytic scene: a slanted textured plane
+// seen by a reference and two source cameras.
+#include <gtest/gtest.h>
+
+#include "colmap/mvs/dvp/kernel/backend.h"
+#include "colmap/mvs/dvp/kernel/test_scene.h"
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+namespace {
+
+using testing::RenderPlane;
+using testing::TestIntrinsics;
+using testing::TexturedPlane;
+using testing::TranslatedCamera;
+
+constexpr int kWidth = 120, kHeight = 90;
+
+struct Scene {
+  Scene() {
+    plane.n = Normalized(MakeVec3(0.25f, 0.1f, -1.0f));
+    plane.c = 2.0f * -plane.n.z;  // passes through (0, 0, 2)
+    K = TestIntrinsics(kWidth, kHeight);
+    ref = RenderPlane(plane, K, Rigid(), kWidth, kHeight, &ref_depth);
+    for (Vec3 c : {MakeVec3(-0.3f, 0, 0), MakeVec3(0.3f, 0.05f, 0)}) {
+      const Rigid src_from_ref = TranslatedCamera(c);
+      srcs.push_back(RenderPlane(plane, K, src_from_ref, kWidth, kHeight));
+      PassSource s;
+      s.K = K;
+      s.src_from_ref = src_from_ref;
+      s.ref_from_src = TranslatedCamera(-c);
+      sources.push_back(s);
+    }
+    for (size_t j = 0; j < sources.size(); ++j) sources[j].image = &srcs[j];
+    problem.ref_image = &ref;
+    problem.K = K;
+    problem.sources = sources;
+    problem.params.depth_min = 1.0f;
+    problem.params.depth_max = 4.0f;
+    problem.params.anchor_max_radius = 40;
+    problem.num_iterations = 4;
+  }
+  // Fraction of pixels (10 px from the border) within 1% of the truth.
+  double FractionCorrect(const std::vector<Plane>& planes) const {
+    int good = 0, total = 0;
+    for (int y = 10; y < kHeight - 10; ++y)
+      for (int x = 10; x < kWidth - 10; ++x) {
+        const float truth = ref_depth.data[y * kWidth + x];
+        good += std::fabs(planes[y * kWidth + x].depth - truth) < 0.01f * truth;
+        ++total;
+      }
+    return static_cast<double>(good) / total;
+  }
+  TexturedPlane plane;
+  Intrinsics K;
+  HostImage ref, ref_depth;
+  std::vector<HostImage> srcs;
+  std::vector<PassSource> sources;
+  PassProblem problem;
+};
+
+TEST(CpuBackend, RecoversASlantedPlaneFromRandomInit) {
+  Scene scene;
+  auto backend = CreateCpuBackend(-1);
+  const PassResult result = backend->RunPass(scene.problem);
+  ASSERT_EQ(result.planes.size(), static_cast<size_t>(kWidth * kHeight));
+  EXPECT_GT(scene.FractionCorrect(result.planes), 0.9);
+  // Normals follow the plane.
+  const Plane& centre = result.planes[(kHeight / 2) * kWidth + kWidth / 2];
+  EXPECT_GT(Dot(centre.n, scene.plane.n), 0.98f);
+}
+
+TEST(CpuBackend, SameSeedSameResultDifferentSeedDifferentStart) {
+  Scene scene;
+  scene.problem.num_iterations = 1;
+  auto backend = CreateCpuBackend(2);
+  const PassResult a = backend->RunPass(scene.problem);
+  const PassResult b = backend->RunPass(scene.problem);
+  scene.problem.params.seed = 99;
+  const PassResult c = backend->RunPass(scene.problem);
+  int same_ab = 0, same_ac = 0;
+  for (size_t i = 0; i < a.planes.size(); ++i) {
+    same_ab += a.planes[i].depth == b.planes[i].depth;
+    same_ac += a.planes[i].depth == c.planes[i].depth;
+  }
+  EXPECT_EQ(same_ab, static_cast<int>(a.planes.size()));
+  EXPECT_LT(same_ac, static_cast<int>(a.planes.size()) / 2);
+}
+
+TEST(CudaBackend, AgreesWithTheCpuBackend) {
+  if (NumCudaDevices() == 0) {
+    GTEST_SKIP() << "no CUDA device on this machine (the CUDA backend runs on GPU nodes: "
+                    "see README, 'GPU tests from a bundle')";
+  }
+  Scene scene;
+  const PassResult cpu = CreateCpuBackend(-1)->RunPass(scene.problem);
+  const PassResult gpu = CreateCudaBackend(0)->RunPass(scene.problem);
+  ASSERT_EQ(cpu.planes.size(), gpu.planes.size());
+  int agree = 0;
+  for (size_t i = 0; i < cpu.planes.size(); ++i) {
+    agree += std::fabs(cpu.planes[i].depth - gpu.planes[i].depth) <= 0.01f * cpu.planes[i].depth;
+  }
+  const double fraction = static_cast<double>(agree) / cpu.planes.size();
+  std::printf("CPU/GPU depth agreement within 1%%: %.2f%% of pixels\n", 100 * fraction);
+  EXPECT_GT(fraction, 0.9);
+  EXPECT_GT(scene.FractionCorrect(gpu.planes), 0.9);
+}
+
+}  // namespace
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap

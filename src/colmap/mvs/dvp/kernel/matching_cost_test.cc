@@ -1,0 +1,72 @@
+#include "colmap/mvs/dvp/kernel/matching_cost.h"
+
+#include <gtest/gtest.h>
+
+#include "colmap/mvs/dvp/kernel/test_scene.h"
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+namespace {
+
+using testing::RenderPlane;
+using testing::TestIntrinsics;
+using testing::TexturedPlane;
+using testing::TranslatedCamera;
+
+class MatchingCostTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    K = TestIntrinsics(96, 72);
+    src_from_ref = TranslatedCamera(MakeVec3(0.2f, 0, 0));
+    ref = RenderPlane(plane, K, Rigid(), 96, 72);
+    src = RenderPlane(plane, K, src_from_ref, 96, 72);
+  }
+  float Cost(float depth, int step) const {
+    RefPatch patch;
+    GatherRefPatch(ImageView{ref.data.data(), 96, 72}, 48, 36, 5, step, 0.2f, 5.0f, &patch);
+    Plane p;
+    p.depth = depth;
+    const Homography H =
+        PlaneHomography(K, K, src_from_ref, p.n, PlaneOffset(K, p, 48, 36));
+    return PatchCost(patch, ImageView{src.data.data(), 96, 72}, H);
+  }
+  TexturedPlane plane;
+  Intrinsics K;
+  Rigid src_from_ref;
+  HostImage ref, src;
+};
+
+TEST_F(MatchingCostTest, TrueDepthMatchesWrongDepthDoesNot) {
+  for (int step : {2, 5}) {
+    EXPECT_LT(Cost(2.0f, step), 0.05f) << "step " << step;
+    EXPECT_GT(Cost(2.8f, step), 0.3f) << "step " << step;
+  }
+}
+
+TEST_F(MatchingCostTest, TexturelessPatchHasMaximalCost) {
+  plane.amplitude = 0;
+  SetUp();
+  EXPECT_EQ(Cost(2.0f, 2), kMaxCost);
+}
+
+TEST_F(MatchingCostTest, PatchLeavingTheSourceImageHasMaximalCost) {
+  // At 0.2 m depth the 0.2 m baseline moves the patch far out of the image.
+  EXPECT_EQ(Cost(0.2f, 2), kMaxCost);
+}
+
+TEST(GatherRefPatch, SamplesEveryOtherRowAndColumn) {
+  std::vector<float> data(21 * 21);
+  for (size_t i = 0; i < data.size(); ++i) data[i] = static_cast<float>(i % 7) / 7.0f;
+  RefPatch patch;
+  GatherRefPatch(ImageView{data.data(), 21, 21}, 10, 10, 5, 2, 0.2f, 5.0f, &patch);
+  EXPECT_EQ(patch.n1, 5);  // offsets -4, -2, 0, 2, 4
+  GatherRefPatch(ImageView{data.data(), 21, 21}, 10, 10, 5, 5, 0.2f, 5.0f, &patch);
+  EXPECT_EQ(patch.n1, 3);  // offsets -5, 0, 5
+  EXPECT_TRUE(patch.valid);
+}
+
+}  // namespace
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap

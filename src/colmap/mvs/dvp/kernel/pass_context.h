@@ -1,0 +1,131 @@
+// What one PatchMatch pass over one reference image sees: the reference and
+// source views at the current scale, the per-pixel state, and the parameters.
+// Plain structs of pointers, so that the same struct describes device memory
+// (CUDA backend) and host memory (CPU backend).
+#pragma once
+
+#include <cstdint>
+
+#include "colmap/mvs/dvp/kernel/pixel_math.h"
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+
+// Source views per problem: the view masks are 32-bit, one bit a view.
+constexpr int kMaxSourceViews = 32;
+// |S|: anchors per unreliable pixel, one per 45-degree sector.
+constexpr int kNumAnchors = 8;
+// The adaptive checkerboard's regions: one candidate each.
+constexpr int kNumPropagationCandidates = 8;
+
+struct SourceView {
+  ImageView image;
+  Intrinsics K;
+  Rigid src_from_ref;
+  Rigid ref_from_src;
+  // The source's depth map at this scale (geometric passes and visibility
+  // restoration), data == nullptr when there is none.
+  ImageView depth;
+};
+
+// Structure-of-arrays state of every reference pixel.
+struct PixelState {
+  Plane* planes = nullptr;
+  float* costs = nullptr;
+  // Views with a positive view-selection weight at the last update.
+  uint32_t* view_masks = nullptr;
+  uint8_t* reliable = nullptr;
+  // kNumAnchors (x, y) pairs per pixel, and how many are set.
+  int16_t* anchors = nullptr;
+  uint8_t* num_anchors = nullptr;
+  // Plane fitted through the anchors' current 3D points (depth <= 0: none).
+  Plane* anchor_planes = nullptr;
+  // Homogeneous-area labels of the depth-edge aligned prior (-1: boundary),
+  // nullptr when no prior is used.
+  const float* labels = nullptr;
+};
+
+struct KernelParams {
+  uint32_t seed = 0;
+  int pass_index = 0;  // distinct per pass, for the random streams
+  int iteration = 0;   // iteration within the pass
+  int color = 0;       // red-black checkerboard colour being updated
+
+  float depth_min = 0.1f;
+  float depth_max = 100.0f;
+
+  // Patches: 11x11; regular pixels sample every other row and column.
+  int patch_radius = 5;
+  int patch_step = 2;
+  float sigma_color = 0.2f;
+  float sigma_spatial = 5.0f;
+
+  // Deformable PatchMatch.
+  bool use_anchors = true;
+  bool edge_aligned_anchors = true;
+  int centre_patch_step = 5;
+  int anchor_patch_step = 2;
+  float lambda = 0.25f;
+  int min_anchors = 4;
+  int anchor_max_radius = 160;
+  int anchor_tries = 4;
+
+  // Reliability (APD-style cost-curve test).
+  int reliability_samples = 21;   // depth samples of the sweep
+  float reliability_range = 30;   // +- pixels along the epipolar line
+  float reliable_max_cost = 0.5f;
+  float reliable_margin = 0.1f;
+
+  // View selection (ACMMP-style).
+  float good_cost_base = 0.8f;
+  float bad_cost = 1.2f;
+  int num_iterations = 3;
+
+  // Refinement.
+  float depth_perturbation = 0.02f;     // relative
+  float normal_perturbation = 0.3f;     // radians, at iteration 0
+
+  // Geometric consistency.
+  bool geometric = false;
+  float geom_weight = 0.2f;
+  float geom_max_error = 3.0f;
+
+  // Final filter.
+  float filter_max_cost = 0.8f;
+  float filter_max_reproj_error = 1.0f;
+  float filter_max_rel_depth_diff = 0.01f;
+  int filter_min_consistent_views = 1;
+};
+
+struct PassContext {
+  ImageView ref;
+  Intrinsics K;
+  const SourceView* views = nullptr;
+  int num_views = 0;
+  PixelState state;
+  KernelParams params;
+};
+
+DVP_HD int PixelIndex(const PassContext& ctx, int x, int y) { return y * ctx.ref.width + x; }
+
+DVP_HD bool InImage(const PassContext& ctx, int x, int y) {
+  return x >= 0 && y >= 0 && x < ctx.ref.width && y < ctx.ref.height;
+}
+
+DVP_HD float LabelAt(const PassContext& ctx, int x, int y) {
+  return ctx.state.labels ? ctx.state.labels[PixelIndex(ctx, x, y)] : -1.0f;
+}
+
+// Random streams: one per (pass, iteration, step kind).
+enum class RngStream : uint32_t { kInit = 0, kUpdate = 1, kAnchors = 2 };
+DVP_HD Rng PixelRng(const PassContext& ctx, int x, int y, RngStream stream) {
+  const uint32_t s = (static_cast<uint32_t>(ctx.params.pass_index) * 64u +
+                      static_cast<uint32_t>(ctx.params.iteration) * 4u +
+                      static_cast<uint32_t>(stream)) * 2u + static_cast<uint32_t>(ctx.params.color);
+  return Rng::ForPixel(ctx.params.seed, static_cast<uint32_t>(PixelIndex(ctx, x, y)), s);
+}
+
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap

@@ -1,0 +1,287 @@
+// One PatchMatch step of one reference pixel: gather hypotheses (the current
+// one, the adaptive-checkerboard candidates, the anchor plane), score them in
+// every source view with the (deformable) matching cost, select views,
+// keep the best, refine it with random and perturbed hypotheses.
+#pragma once
+
+#include "colmap/mvs/dvp/kernel/anchors.h"
+#include "colmap/mvs/dvp/kernel/epipolar.h"
+#include "colmap/mvs/dvp/kernel/matching_cost.h"
+#include "colmap/mvs/dvp/kernel/pass_context.h"
+#include "colmap/mvs/dvp/kernel/view_selection.h"
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+
+// The reference patches of one pixel: the regular patch, or for a deformable
+// (unreliable) pixel the centre patch B_p and the anchor sub-patches B_s.
+struct PatchSet {
+  RefPatch centre;
+  RefPatch anchors[kNumAnchors];
+  int num_anchors = 0;
+  bool deformable = false;
+};
+
+DVP_HD void GatherPatchSet(const PassContext& ctx, int x, int y, PatchSet* ps) {
+  const KernelParams& p = ctx.params;
+  const int idx = PixelIndex(ctx, x, y);
+  const int num_anchors = p.use_anchors ? ctx.state.num_anchors[idx] : 0;
+  ps->deformable = p.use_anchors && !ctx.state.reliable[idx] && num_anchors >= p.min_anchors;
+  if (!ps->deformable) {
+    ps->num_anchors = 0;
+    GatherRefPatch(ctx.ref, x, y, p.patch_radius, p.patch_step, p.sigma_color, p.sigma_spatial,
+                   &ps->centre);
+    return;
+  }
+  GatherRefPatch(ctx.ref, x, y, p.patch_radius, p.centre_patch_step, p.sigma_color,
+                 p.sigma_spatial, &ps->centre);
+  const int16_t* anchors = ctx.state.anchors + 2 * kNumAnchors * idx;
+  ps->num_anchors = 0;
+  for (int a = 0; a < num_anchors; ++a) {
+    RefPatch& patch = ps->anchors[ps->num_anchors];
+    GatherRefPatch(ctx.ref, anchors[2 * a], anchors[2 * a + 1], p.patch_radius,
+                   p.anchor_patch_step, p.sigma_color, p.sigma_spatial, &patch);
+    if (patch.valid) ++ps->num_anchors;
+  }
+  if (ps->num_anchors == 0) {
+    ps->deformable = false;
+    GatherRefPatch(ctx.ref, x, y, p.patch_radius, p.patch_step, p.sigma_color, p.sigma_spatial,
+                   &ps->centre);
+  }
+}
+
+// m_ij for one hypothesis in source view j: the regular cost, or the
+// deformable m = lambda m(p, B_p) + (1 - lambda) mean_s m(s, B_s), every
+// patch warped by p's plane; plus the geometric-consistency term.
+DVP_HD float ViewCost(const PassContext& ctx, const PatchSet& ps, int j, const Plane& plane,
+                      float u, float v) {
+  const KernelParams& p = ctx.params;
+  const SourceView& view = ctx.views[j];
+  const float c = PlaneOffset(ctx.K, plane, u, v);
+  float cost = kMaxCost;
+  if (c > 0) {
+    const Homography H = PlaneHomography(ctx.K, view.K, view.src_from_ref, plane.n, c);
+    cost = PatchCost(ps.centre, view.image, H);
+    if (ps.deformable) {
+      float sum = 0;
+      for (int a = 0; a < ps.num_anchors; ++a) sum += PatchCost(ps.anchors[a], view.image, H);
+      cost = p.lambda * cost + (1.0f - p.lambda) * sum / ps.num_anchors;
+    }
+  }
+  if (p.geometric && view.depth.data != nullptr) {
+    float src_depth, projected_depth;
+    const float err = ReprojectionError(ctx.K, view.K, view.src_from_ref, view.ref_from_src,
+                                        view.depth, u, v, plane.depth, &src_depth,
+                                        &projected_depth);
+    cost += p.geom_weight * ((err < 0 || err > p.geom_max_error) ? p.geom_max_error : err);
+  }
+  return cost;
+}
+
+DVP_HD void ViewCosts(const PassContext& ctx, const PatchSet& ps, const Plane& plane, float u,
+                      float v, float* costs) {
+  for (int j = 0; j < ctx.num_views; ++j) costs[j] = ViewCost(ctx, ps, j, plane, u, v);
+}
+
+DVP_HD float RandomDepth(const KernelParams& p, Rng* rng) {
+  // Uniform in inverse depth: uniform steps along the epipolar line.
+  const float inv_min = 1.0f / p.depth_max, inv_max = 1.0f / p.depth_min;
+  return 1.0f / (inv_min + (inv_max - inv_min) * rng->Uniform());
+}
+
+DVP_HD bool InDepthRange(const KernelParams& p, float d) {
+  return d >= p.depth_min && d <= p.depth_max;
+}
+
+// Offset of sample k of adaptive-checkerboard region r (0..7), in the frame
+// of the region's direction: regions 0-3 are V-shapes close to p (5
+// samples), regions 4-7 long strips 5..23 px away (10 samples). Every offset
+// has odd |dx| + |dy|, i.e. lies on the other checkerboard colour.
+DVP_HD int RegionSamples(int r) { return r < 4 ? 5 : 10; }
+DVP_HD void RegionOffset(int r, int k, int* dx, int* dy) {
+  int along, side;
+  if (r < 4) {
+    along = 1 + (k + 1) / 2;
+    side = k == 0 ? 0 : ((k % 2 == 1) ? -((k + 1) / 2) : k / 2);
+  } else {
+    along = 5 + 2 * k;
+    side = 0;
+  }
+  switch (r % 4) {
+    case 0: *dx = side; *dy = -along; break;   // up
+    case 1: *dx = -side; *dy = along; break;   // down
+    case 2: *dx = -along; *dy = side; break;   // left
+    default: *dx = along; *dy = -side; break;  // right
+  }
+}
+
+// The neighbour plane of lowest cost in each region, moved to p along its
+// own plane.
+DVP_HD int PropagationCandidates(const PassContext& ctx, int x, int y, Plane* out) {
+  int num = 0;
+  for (int r = 0; r < kNumPropagationCandidates; ++r) {
+    int best = -1, bx = 0, by = 0;
+    float best_cost = 1e30f;
+    for (int k = 0; k < RegionSamples(r); ++k) {
+      int dx, dy;
+      RegionOffset(r, k, &dx, &dy);
+      const int nx = x + dx, ny = y + dy;
+      if (!InImage(ctx, nx, ny)) continue;
+      const int n = PixelIndex(ctx, nx, ny);
+      if (ctx.state.costs[n] < best_cost) {
+        best_cost = ctx.state.costs[n];
+        best = n;
+        bx = nx;
+        by = ny;
+      }
+    }
+    if (best < 0) continue;
+    Plane plane = ctx.state.planes[best];
+    const float d = DepthOnPlane(ctx.K, plane, static_cast<float>(bx), static_cast<float>(by),
+                                 static_cast<float>(x), static_cast<float>(y));
+    if (InDepthRange(ctx.params, d)) plane.depth = d;
+    if (Dot(plane.n, PixelRay(ctx.K, static_cast<float>(x), static_cast<float>(y))) >= 0) continue;
+    out[num++] = plane;
+  }
+  return num;
+}
+
+// Initial cost of the current (random or given) plane: mean over the best
+// half of the views, since no view selection exists yet.
+DVP_HD void InitPixel(const PassContext& ctx, int x, int y, bool random_init) {
+  const int idx = PixelIndex(ctx, x, y);
+  const KernelParams& p = ctx.params;
+  const float u = static_cast<float>(x), v = static_cast<float>(y);
+  const Vec3 ray = PixelRay(ctx.K, u, v);
+  Plane plane = ctx.state.planes[idx];
+  Rng rng = PixelRng(ctx, x, y, RngStream::kInit);
+  if (random_init || !InDepthRange(p, plane.depth) || Dot(plane.n, ray) >= 0) {
+    if (!random_init && plane.depth > 0 && Dot(plane.n, ray) >= 0) {
+      plane.n = RandomFacingNormal(&rng, ray);  // keep a given depth
+      if (!InDepthRange(p, plane.depth)) plane.depth = RandomDepth(p, &rng);
+    } else {
+      plane.depth = RandomDepth(p, &rng);
+      plane.n = RandomFacingNormal(&rng, ray);
+    }
+  }
+  PatchSet ps;
+  GatherPatchSet(ctx, x, y, &ps);
+  float costs[kMaxSourceViews];
+  ViewCosts(ctx, ps, plane, u, v, costs);
+  // Mean of the k lowest costs, k = ceil(N / 2), by repeated selection.
+  const int k = (ctx.num_views + 1) / 2;
+  uint32_t used = 0;
+  float sum = 0;
+  for (int i = 0; i < k; ++i) {
+    int best = -1;
+    for (int j = 0; j < ctx.num_views; ++j) {
+      if (((used >> j) & 1u) == 0 && (best < 0 || costs[j] < costs[best])) best = j;
+    }
+    used |= 1u << best;
+    sum += costs[best];
+  }
+  ctx.state.planes[idx] = plane;
+  ctx.state.costs[idx] = k > 0 ? sum / k : kMaxCost;
+  ctx.state.view_masks[idx] = used;
+}
+
+// Propagation, view selection and refinement of one pixel.
+DVP_HD void UpdatePixel(const PassContext& ctx, int x, int y) {
+  const int idx = PixelIndex(ctx, x, y);
+  const KernelParams& p = ctx.params;
+  const float u = static_cast<float>(x), v = static_cast<float>(y);
+  const Vec3 ray = PixelRay(ctx.K, u, v);
+  Rng rng = PixelRng(ctx, x, y, RngStream::kUpdate);
+
+  PatchSet ps;
+  GatherPatchSet(ctx, x, y, &ps);
+
+  Plane hyps[kMaxHypotheses];
+  int num_hyps = 0;
+  hyps[num_hyps++] = ctx.state.planes[idx];
+  const int first_candidate = num_hyps;
+  num_hyps += PropagationCandidates(ctx, x, y, hyps + num_hyps);
+  const int last_candidate = num_hyps;
+  if (p.use_anchors && ctx.state.anchor_planes[idx].depth > 0) {
+    hyps[num_hyps++] = ctx.state.anchor_planes[idx];
+  }
+
+  CostMatrix costs;
+  for (int h = 0; h < num_hyps; ++h) ViewCosts(ctx, ps, hyps[h], u, v, costs.c[h]);
+
+  float weights[kMaxSourceViews];
+  uint32_t mask;
+  SelectViews(costs, first_candidate < last_candidate ? first_candidate : 0,
+              first_candidate < last_candidate ? last_candidate : 1, ctx.num_views,
+              ctx.state.view_masks[idx], p, weights, &mask);
+
+  int best = 0;
+  float best_cost = AggregateCost(costs.c[0], weights, ctx.num_views);
+  for (int h = 1; h < num_hyps; ++h) {
+    const float cost = AggregateCost(costs.c[h], weights, ctx.num_views);
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = h;
+    }
+  }
+  Plane plane = hyps[best];
+
+  // Refinement: random and perturbed depths and normals around the best.
+  const float angle = p.normal_perturbation / static_cast<float>(1 << (p.iteration < 8 ? p.iteration : 8));
+  const float rand_depth = RandomDepth(p, &rng);
+  const Vec3 rand_normal = RandomFacingNormal(&rng, ray);
+  float pert_depth = plane.depth * (1.0f + p.depth_perturbation * (2.0f * rng.Uniform() - 1.0f));
+  if (!InDepthRange(p, pert_depth)) pert_depth = plane.depth;
+  const Vec3 pert_normal = PerturbNormal(&rng, plane.n, angle, ray);
+  Plane refined[6];
+  refined[0].depth = rand_depth;  refined[0].n = plane.n;
+  refined[1].depth = plane.depth; refined[1].n = rand_normal;
+  refined[2].depth = rand_depth;  refined[2].n = rand_normal;
+  refined[3].depth = pert_depth;  refined[3].n = plane.n;
+  refined[4].depth = plane.depth; refined[4].n = pert_normal;
+  refined[5].depth = pert_depth;  refined[5].n = pert_normal;
+  float view_costs[kMaxSourceViews];
+  for (int h = 0; h < 6; ++h) {
+    ViewCosts(ctx, ps, refined[h], u, v, view_costs);
+    const float cost = AggregateCost(view_costs, weights, ctx.num_views);
+    if (cost < best_cost) {
+      best_cost = cost;
+      plane = refined[h];
+    }
+  }
+
+  ctx.state.planes[idx] = plane;
+  ctx.state.costs[idx] = best_cost;
+  ctx.state.view_masks[idx] = mask;
+}
+
+// Final filter: the depth of pixel (x, y) to write, 0 where it is rejected
+// (cost too high, or in geometric passes, too few consistent source views).
+DVP_HD float FilteredDepth(const PassContext& ctx, int x, int y) {
+  const int idx = PixelIndex(ctx, x, y);
+  const KernelParams& p = ctx.params;
+  const Plane plane = ctx.state.planes[idx];
+  if (!(plane.depth > 0) || ctx.state.costs[idx] > p.filter_max_cost) return 0.0f;
+  if (!p.geometric || p.filter_min_consistent_views <= 0) return plane.depth;
+  int consistent = 0, with_depth = 0;
+  for (int j = 0; j < ctx.num_views; ++j) {
+    const SourceView& view = ctx.views[j];
+    if (view.depth.data == nullptr) continue;
+    ++with_depth;
+    float src_depth, projected_depth;
+    const float err = ReprojectionError(ctx.K, view.K, view.src_from_ref, view.ref_from_src,
+                                        view.depth, static_cast<float>(x), static_cast<float>(y),
+                                        plane.depth, &src_depth, &projected_depth);
+    if (err >= 0 && err <= p.filter_max_reproj_error &&
+        fabsf(projected_depth - src_depth) <= p.filter_max_rel_depth_diff * src_depth) {
+      ++consistent;
+    }
+  }
+  if (with_depth == 0) return plane.depth;
+  return consistent >= p.filter_min_consistent_views ? plane.depth : 0.0f;
+}
+
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap

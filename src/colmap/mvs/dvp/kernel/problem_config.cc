@@ -1,0 +1,99 @@
+#include "colmap/mvs/dvp/kernel/problem_config.h"
+
+#include <algorithm>
+#include <fstream>
+#include <stdexcept>
+
+#include "colmap/util/string.h"
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+namespace {
+
+int ImageIdx(const Model& model, const std::string& name, const std::string& path, int line) {
+  for (size_t i = 0; i < model.images.size(); ++i) {
+    if (model.GetImageName(static_cast<int>(i)) == name) return static_cast<int>(i);
+  }
+  throw std::runtime_error(path + ":" + std::to_string(line) + ": image '" + name +
+                           "' is not in the sparse model (sparse/images.*).");
+}
+
+}  // namespace
+
+std::vector<StereoProblem> ReadStereoProblems(const Model& model, const std::string& config_path,
+                                              double min_triangulation_angle_deg) {
+  std::ifstream file(config_path);
+  if (!file) {
+    throw std::runtime_error("Cannot read " + config_path +
+                             "; a workspace from colmap image_undistorter has one.");
+  }
+  std::vector<std::map<int, int>> shared_points;
+  std::vector<std::map<int, float>> triangulation_angles;
+  const float min_angle = static_cast<float>(min_triangulation_angle_deg * 3.14159265358979 / 180.0);
+
+  std::vector<StereoProblem> problems;
+  std::string line, ref_name;
+  int line_number = 0, ref_line = 0;
+  while (std::getline(file, line)) {
+    ++line_number;
+    StringTrim(&line);
+    if (line.empty() || line[0] == '#') continue;
+    if (ref_name.empty()) {
+      ref_name = line;
+      ref_line = line_number;
+      continue;
+    }
+    StereoProblem problem;
+    problem.ref_image_idx = ImageIdx(model, ref_name, config_path, ref_line);
+    std::vector<std::string> items = CSVToVector<std::string>(line);
+    if (items.size() == 1 && items[0] == "__all__") {
+      for (size_t i = 0; i < model.images.size(); ++i) {
+        if (static_cast<int>(i) != problem.ref_image_idx) problem.src_image_idxs.push_back(i);
+      }
+    } else if (items.size() == 2 && items[0] == "__auto__") {
+      if (shared_points.empty()) {
+        shared_points = model.ComputeSharedPoints();
+        triangulation_angles = model.ComputeTriangulationAngles(75);
+      }
+      size_t max_num = 0;
+      try {
+        max_num = std::stoul(items[1]);
+      } catch (const std::exception&) {
+        throw std::runtime_error(config_path + ":" + std::to_string(line_number) +
+                                 ": expected `__auto__, N` with a number N.");
+      }
+      std::vector<std::pair<int, int>> candidates;
+      const auto& shared = shared_points.at(problem.ref_image_idx);
+      const auto& angles = triangulation_angles.at(problem.ref_image_idx);
+      for (const auto& [image_idx, num_points] : shared) {
+        const auto angle = angles.find(image_idx);
+        if (angle != angles.end() && angle->second >= min_angle) {
+          candidates.emplace_back(image_idx, num_points);
+        }
+      }
+      // Most shared points first; ties by index, so the order is stable.
+      std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
+        return a.second != b.second ? a.second > b.second : a.first < b.first;
+      });
+      for (size_t i = 0; i < std::min(max_num, candidates.size()); ++i) {
+        problem.src_image_idxs.push_back(candidates[i].first);
+      }
+    } else {
+      for (const std::string& name : items) {
+        problem.src_image_idxs.push_back(ImageIdx(model, name, config_path, line_number));
+      }
+    }
+    ref_name.clear();
+    problems.push_back(std::move(problem));
+  }
+  if (!ref_name.empty()) {
+    throw std::runtime_error(config_path + ":" + std::to_string(ref_line) + ": reference image '" +
+                             ref_name + "' has no line of source images after it.");
+  }
+  return problems;
+}
+
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap

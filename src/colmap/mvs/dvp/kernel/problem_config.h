@@ -1,0 +1,28 @@
+// Reads stereo/patch-match.cfg with the semantics of COLMAP's
+// patch_match_stereo: a reference image name, then a line that is
+// `__auto__, N` (the N images sharing most sparse points with it, among those
+// with a sufficient triangulation angle), `__all__`, or explicit names.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "colmap/mvs/model.h"
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+
+struct StereoProblem {
+  int ref_image_idx = -1;
+  std::vector<int> src_image_idxs;
+};
+
+// Throws std::runtime_error naming the file and line for unknown images or a
+// reference without a source line.
+std::vector<StereoProblem> ReadStereoProblems(const Model& model, const std::string& config_path,
+                                              double min_triangulation_angle_deg);
+
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap

@@ -1,0 +1,48 @@
+#include "colmap/mvs/dvp/kernel/view_selection.h"
+
+#include <gtest/gtest.h>
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+namespace {
+
+TEST(SelectViews, WeighsGoodViewsAndDropsOccludedOnes) {
+  CostMatrix costs;
+  // View 0 matches well, view 1 is mediocre, view 2 is occluded (bad costs).
+  for (int h = 0; h < 9; ++h) {
+    costs.c[h][0] = 0.1f + 0.01f * h;
+    costs.c[h][1] = 0.9f;
+    costs.c[h][2] = 1.5f;
+  }
+  KernelParams p;
+  float w[kMaxSourceViews];
+  uint32_t mask;
+  SelectViews(costs, 1, 9, 3, 0u, p, w, &mask);
+  EXPECT_GT(w[0], w[1]);
+  EXPECT_GT(w[1], 0.0f);
+  EXPECT_EQ(w[2], 0.0f);
+  EXPECT_EQ(mask, 0b011u);
+  // The aggregated cost follows the good view.
+  EXPECT_LT(AggregateCost(costs.c[1], w, 3), 0.5f);
+}
+
+TEST(SelectViews, FallsBackToTheBestViewWhenNoneQualifies) {
+  CostMatrix costs;
+  for (int h = 0; h < 9; ++h) {
+    costs.c[h][0] = 1.6f;
+    costs.c[h][1] = 1.3f;
+  }
+  KernelParams p;
+  float w[kMaxSourceViews];
+  uint32_t mask;
+  SelectViews(costs, 1, 9, 2, 0u, p, w, &mask);
+  EXPECT_EQ(mask, 0b10u);
+  EXPECT_EQ(w[0], 0.0f);
+  EXPECT_GT(w[1], 0.0f);
+}
+
+}  // namespace
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap
