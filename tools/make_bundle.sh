@@ -12,10 +12,19 @@ out=${2:-$build_dir/colmap-dvp-bundle.tar.xz}
 stage=$(mktemp -d)
 trap 'rm -rf "$stage"' EXIT
 root=$stage/colmap-dvp
-mkdir -p "$root/bin" "$root/lib" "$root/tests"
+mkdir -p "$root/bin" "$root/libexec" "$root/lib" "$root/tests"
 
-# Executables: colmap, the benchmark tools, and every test binary.
-cp "$build_dir/bin/"* "$root/bin/" 2>/dev/null || true
+# Executables: colmap, the benchmark tools, and every test binary. bin/
+# holds launchers of the same names, so `colmap-dvp/bin/colmap` just works.
+cp "$build_dir/bin/"* "$root/libexec/"
+for exe in "$root/libexec/"*; do
+  cat > "$root/bin/$(basename "$exe")" <<'WRAPPER'
+#!/bin/sh
+here=$(dirname "$(readlink -f "$0")")/..
+LD_LIBRARY_PATH="$here/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" exec "$here/libexec/$(basename "$0")" "$@"
+WRAPPER
+  chmod +x "$root/bin/$(basename "$exe")"
+done
 while IFS= read -r test_bin; do
   cp "$test_bin" "$root/tests/"
 done < <(find "$build_dir" -path "$build_dir/_deps" -prune -o -type f -name '*_test' -perm -u+x -print)
@@ -30,7 +39,7 @@ is_system_lib() {
   esac
   return 1
 }
-for exe in "$root/bin/"* "$root/tests/"*; do
+for exe in "$root/libexec/"* "$root/tests/"*; do
   [ -f "$exe" ] || continue
   ldd "$exe" | awk '/=> \//{print $3}' | while read -r lib; do
     is_system_lib "$lib" && continue
@@ -42,9 +51,10 @@ cat > "$root/run" <<'LAUNCHER'
 #!/usr/bin/env bash
 # Runs a bundled program with the bundled libraries:
 #   run colmap <command> ...     run <benchmark tool> ...     run ctest
+# (bin/<tool> does the same for one tool.)
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 export LD_LIBRARY_PATH="$here/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
-export PATH="$here/bin:$PATH"
+export PATH="$here/libexec:$PATH"
 if [ "${1:-}" = ctest ]; then
   # Every bundled test binary; GPU tests run here when a GPU is present.
   status=0
@@ -60,6 +70,6 @@ chmod +x "$root/run"
 src_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cp -r "$src_root/benchmark" "$root/benchmark"
 find "$root/benchmark" \( -name '*.cc' -o -name '*.h' -o -name 'CMakeLists.txt' \) -delete 2>/dev/null || true
-tar -C "$stage" -cJf "$out.tmp" colmap-dvp
+XZ_OPT=-T0 tar -C "$stage" -cJf "$out.tmp" colmap-dvp
 mv "$out.tmp" "$out"
 echo "bundle: $out ($(du -h "$out" | cut -f1))"

@@ -49,6 +49,24 @@ int RunDvpPatchMatchStereo(int argc, char** argv) {
   options.AddDefaultOption(p + "anchor_max_radius", &o.anchor_max_radius);
   options.AddDefaultOption(p + "reliable_max_cost", &o.reliable_max_cost);
   options.AddDefaultOption(p + "reliable_margin", &o.reliable_margin);
+  options.AddDefaultOption(p + "cross_view_prior", &o.cross_view_prior,
+                           "Visibility maps as a prior (0: both parts off, w/o Cro.)");
+  options.AddDefaultOption(p + "visibility_restoration", &o.visibility_restoration,
+                           "Restore visibility by round-trip reprojection (w/o Res.)");
+  options.AddDefaultOption(p + "visibility_aware_anchors", &o.visibility_aware_anchors,
+                           "Per-view anchor sets S''_ij (w/o Vis.)");
+  options.AddDefaultOption(p + "restoration_max_error", &o.restoration_max_error, "epsilon, px");
+  options.AddDefaultOption(p + "geometry_prior", &o.geometry_prior,
+                           "Geometry-driven propagation and refinement (0: w/o Geo.)");
+  options.AddDefaultOption(p + "normal_aggregation_propagation",
+                           &o.normal_aggregation_propagation, "(w/o Pro.)");
+  options.AddDefaultOption(p + "normal_aggregation_refinement", &o.normal_aggregation_refinement,
+                           "(w/o Ref.)");
+  options.AddDefaultOption(p + "epipolar_depth_intervals", &o.epipolar_depth_intervals,
+                           "(w/o Dep.)");
+  options.AddDefaultOption(p + "interval_alpha", &o.interval_alpha, "px");
+  options.AddDefaultOption(p + "interval_beta", &o.interval_beta, "px");
+  options.AddDefaultOption(p + "interval_mu", &o.interval_mu);
   options.AddDefaultOption(p + "depth_perturbation", &o.depth_perturbation);
   options.AddDefaultOption(p + "normal_perturbation_deg", &o.normal_perturbation_deg);
   options.AddDefaultOption(p + "geom_consistency_regularizer", &o.geom_consistency_regularizer);

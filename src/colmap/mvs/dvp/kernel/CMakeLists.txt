@@ -28,7 +28,7 @@ endif()
 if(DVP_TESTS_ENABLED)
   dvp_add_test(dvp_kernel_math_test
     SRCS pixel_math_test.cc matching_cost_test.cc epipolar_test.cc anchors_test.cc
-         view_selection_test.cc
+         view_selection_test.cc geometry_priors_test.cc
     LINK_LIBS colmap_dvp_kernel)
   dvp_add_test(dvp_kernel_backend_test
     SRCS backend_test.cc

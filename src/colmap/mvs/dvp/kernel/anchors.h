@@ -136,6 +136,54 @@ DVP_HD bool FitInverseDepthPlane(const Intrinsics& K, const float* us, const flo
   return true;
 }
 
+// Robust plane through the anchors: every triple of anchors proposes the
+// plane through its three points (exhaustively: at most 56 triples), the one
+// with most anchors within `max_rel_residual` relative inverse depth wins, and
+// its inliers are refitted by least squares. A false-reliable anchor with a
+// wrong depth then cannot tilt the plane.
+DVP_HD bool FitAnchorPlaneRobust(const Intrinsics& K, const float* us, const float* vs,
+                                 const float* depths, int n, float u, float v,
+                                 float max_rel_residual, Plane* plane) {
+  if (n < 3) return false;
+  int best_inliers = 0;
+  uint32_t best_mask = 0;
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      for (int k = j + 1; k < n; ++k) {
+        const float tu[3] = {us[i], us[j], us[k]}, tv[3] = {vs[i], vs[j], vs[k]};
+        const float td[3] = {depths[i], depths[j], depths[k]};
+        Plane candidate;
+        if (!FitInverseDepthPlane(K, tu, tv, td, 3, u, v, &candidate)) continue;
+        int inliers = 0;
+        uint32_t mask = 0;
+        for (int m = 0; m < n; ++m) {
+          const float d = DepthOnPlane(K, candidate, u, v, us[m], vs[m]);
+          if (d > 0 && fabsf(1.0f / d - 1.0f / depths[m]) <= max_rel_residual / depths[m]) {
+            ++inliers;
+            mask |= 1u << m;
+          }
+        }
+        if (inliers > best_inliers) {
+          best_inliers = inliers;
+          best_mask = mask;
+        }
+      }
+    }
+  }
+  if (best_inliers < 3) return false;
+  float iu[kNumAnchors], iv[kNumAnchors], id[kNumAnchors];
+  int m = 0;
+  for (int a = 0; a < n && m < kNumAnchors; ++a) {
+    if ((best_mask >> a) & 1u) {
+      iu[m] = us[a];
+      iv[m] = vs[a];
+      id[m] = depths[a];
+      ++m;
+    }
+  }
+  return FitInverseDepthPlane(K, iu, iv, id, m, u, v, plane);
+}
+
 // Anchor search for an unreliable pixel: in each of 8 sectors around p,
 // walk outwards (radii 2, 4, 8, 16, 32, then +25 px) and take, at the first
 // radius that has any, the reliable pixel of lowest cost among a few jittered
@@ -168,15 +216,24 @@ DVP_HD void SearchAnchors(const PassContext& ctx, int x, int y) {
       for (int t = 0; t < p.anchor_tries; ++t) {
         const float theta = theta0 + kSector * (rng.Uniform() - 0.5f);
         const float r = radius * (0.75f + 0.5f * rng.Uniform());
-        const int ax = static_cast<int>(floorf(x + r * cosf(theta) + 0.5f));
-        const int ay = static_cast<int>(floorf(y + r * sinf(theta) + 0.5f));
-        if (!InImage(ctx, ax, ay) || (ax == x && ay == y)) continue;
-        const int a = PixelIndex(ctx, ax, ay);
-        if (!ctx.state.reliable[a]) continue;
-        if (ctx.state.costs[a] < best_cost) {
-          best_cost = ctx.state.costs[a];
-          best_x = ax;
-          best_y = ay;
+        const int tx = static_cast<int>(floorf(x + r * cosf(theta) + 0.5f));
+        const int ty = static_cast<int>(floorf(y + r * sinf(theta) + 0.5f));
+        // A try that lands on an unreliable pixel looks for reliable ones
+        // around it (as APD replaces it by the nearest reliable pixel): thin
+        // reliable structures such as creases and seams are hit that way.
+        const int k = radius < 8 ? 1 : (radius < 32 ? 2 : 3);
+        for (int dy = -k; dy <= k; ++dy) {
+          for (int dx = -k; dx <= k; ++dx) {
+            const int ax = tx + dx, ay = ty + dy;
+            if (!InImage(ctx, ax, ay) || (ax == x && ay == y)) continue;
+            const int a = PixelIndex(ctx, ax, ay);
+            if (!ctx.state.reliable[a]) continue;
+            if (ctx.state.costs[a] < best_cost) {
+              best_cost = ctx.state.costs[a];
+              best_x = ax;
+              best_y = ay;
+            }
+          }
         }
       }
       if (best_x >= 0) break;
@@ -185,6 +242,8 @@ DVP_HD void SearchAnchors(const PassContext& ctx, int x, int y) {
     if (filter && LabelAt(ctx, best_x, best_y) != own_label) continue;  // S'
     anchors[2 * num] = static_cast<int16_t>(best_x);
     anchors[2 * num + 1] = static_cast<int16_t>(best_y);
+    ctx.state.anchor_masks[kNumAnchors * idx + num] =
+        ctx.state.view_masks[PixelIndex(ctx, best_x, best_y)];
     us[num] = static_cast<float>(best_x);
     vs[num] = static_cast<float>(best_y);
     ds[num] = ctx.state.planes[PixelIndex(ctx, best_x, best_y)].depth;
@@ -192,8 +251,8 @@ DVP_HD void SearchAnchors(const PassContext& ctx, int x, int y) {
   }
   ctx.state.num_anchors[idx] = static_cast<uint8_t>(num);
   Plane plane;
-  if (FitInverseDepthPlane(ctx.K, us, vs, ds, num, static_cast<float>(x), static_cast<float>(y),
-                           &plane) &&
+  if (FitAnchorPlaneRobust(ctx.K, us, vs, ds, num, static_cast<float>(x), static_cast<float>(y),
+                           0.01f, &plane) &&
       plane.depth >= p.depth_min && plane.depth <= p.depth_max) {
     ctx.state.anchor_planes[idx] = plane;
   }

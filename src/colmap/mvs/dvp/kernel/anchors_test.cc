@@ -35,6 +35,7 @@ struct HostContext {
     masks.assign(n, 0b11u);
     reliable.assign(n, 1);
     anchors.assign(n * 2 * kNumAnchors, 0);
+    anchor_masks.assign(n * kNumAnchors, 0);
     num_anchors.assign(n, 0);
     anchor_planes.assign(n, Plane());
     ctx.ref = ImageView{ref.data.data(), w, h};
@@ -46,6 +47,7 @@ struct HostContext {
     ctx.state.view_masks = masks.data();
     ctx.state.reliable = reliable.data();
     ctx.state.anchors = anchors.data();
+    ctx.state.anchor_masks = anchor_masks.data();
     ctx.state.num_anchors = num_anchors.data();
     ctx.state.anchor_planes = anchor_planes.data();
     ctx.params.depth_min = 0.5f;
@@ -59,7 +61,7 @@ struct HostContext {
   std::vector<SourceView> views;
   std::vector<Plane> planes, anchor_planes;
   std::vector<float> costs, labels;
-  std::vector<uint32_t> masks;
+  std::vector<uint32_t> masks, anchor_masks;
   std::vector<uint8_t> reliable, num_anchors;
   std::vector<int16_t> anchors;
   PassContext ctx;

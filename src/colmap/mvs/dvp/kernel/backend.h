@@ -44,6 +44,8 @@ struct PassResult {
   std::vector<float> costs;
   std::vector<float> filtered_depth;  // 0 = rejected by the final filter
   std::vector<uint8_t> reliable;
+  std::vector<uint8_t> num_anchors;  // anchors kept (S' or S) per pixel
+  std::vector<Plane> anchor_planes;  // depth <= 0: none
 };
 
 class Backend {

@@ -32,6 +32,7 @@ class CpuExecutor {
     masks_.assign(n, 0);
     reliable_.assign(n, 1);
     anchors_.assign(n * 2 * kNumAnchors, 0);
+    anchor_masks_.assign(n * kNumAnchors, 0);
     num_anchors_.assign(n, 0);
     anchor_planes_.assign(n, Plane());
     for (auto& p : anchor_planes_) p.depth = -1;
@@ -58,6 +59,7 @@ class CpuExecutor {
     ctx_.state.view_masks = masks_.data();
     ctx_.state.reliable = reliable_.data();
     ctx_.state.anchors = anchors_.data();
+    ctx_.state.anchor_masks = anchor_masks_.data();
     ctx_.state.num_anchors = num_anchors_.data();
     ctx_.state.anchor_planes = anchor_planes_.data();
     if (problem.labels != nullptr && !problem.labels->Empty()) {
@@ -71,14 +73,10 @@ class CpuExecutor {
   }
   void Classify(const KernelParams& params) {
     ctx_.params = params;
-    // Reads the planes only and writes each pixel's own flag: a scratch copy
-    // keeps neighbours' flags stable for the anchor search that follows.
-    std::vector<uint8_t> next(reliable_.size());
+    // Classification reads planes and masks only, never the flags it writes.
     ForAllPixels([&](int x, int y) {
-      next[PixelIndex(ctx_, x, y)] = ClassifyReliable(ctx_, x, y) ? 1 : 0;
+      reliable_[PixelIndex(ctx_, x, y)] = ClassifyReliable(ctx_, x, y) ? 1 : 0;
     });
-    reliable_.swap(next);
-    ctx_.state.reliable = reliable_.data();
   }
   void SearchAnchors(const KernelParams& params) {
     ctx_.params = params;
@@ -103,6 +101,8 @@ class CpuExecutor {
     result.costs = std::move(costs_);
     result.filtered_depth = std::move(depth_);
     result.reliable = std::move(reliable_);
+    result.num_anchors = std::move(num_anchors_);
+    result.anchor_planes = std::move(anchor_planes_);
     return result;
   }
 
@@ -122,6 +122,7 @@ class CpuExecutor {
   std::vector<uint32_t> masks_;
   std::vector<uint8_t> reliable_;
   std::vector<int16_t> anchors_;
+  std::vector<uint32_t> anchor_masks_;
   std::vector<uint8_t> num_anchors_;
   std::vector<Plane> anchor_planes_;
   std::vector<float> depth_;

@@ -121,6 +121,7 @@ class CudaExecutor {
     reliable_.Allocate(n);
     reliable_.Fill(1);
     anchors_.Allocate(n * 2 * kNumAnchors);
+    anchor_masks_.Allocate(n * kNumAnchors);
     num_anchors_.Allocate(n);
     num_anchors_.Fill(0);
     anchor_planes_.Allocate(n);
@@ -167,6 +168,7 @@ class CudaExecutor {
     ctx_.state.view_masks = masks_.get();
     ctx_.state.reliable = reliable_.get();
     ctx_.state.anchors = anchors_.get();
+    ctx_.state.anchor_masks = anchor_masks_.get();
     ctx_.state.num_anchors = num_anchors_.get();
     ctx_.state.anchor_planes = anchor_planes_.get();
   }
@@ -208,6 +210,10 @@ class CudaExecutor {
     depth_.Download(result.filtered_depth.data(), n);
     result.reliable.resize(n);
     reliable_.Download(result.reliable.data(), n);
+    result.num_anchors.resize(n);
+    num_anchors_.Download(result.num_anchors.data(), n);
+    result.anchor_planes.resize(n);
+    anchor_planes_.Download(result.anchor_planes.data(), n);
     return result;
   }
 
@@ -228,6 +234,7 @@ class CudaExecutor {
   DeviceBuffer<uint32_t> masks_;
   DeviceBuffer<uint8_t> reliable_;
   DeviceBuffer<int16_t> anchors_;
+  DeviceBuffer<uint32_t> anchor_masks_;
   DeviceBuffer<uint8_t> num_anchors_;
   DeviceBuffer<Plane> anchor_planes_;
   DeviceBuffer<float> depth_;

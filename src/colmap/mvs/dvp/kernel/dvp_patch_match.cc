@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <mutex>
 #include <sstream>
@@ -391,12 +392,16 @@ DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
     const int pass_index = pass_counter++;
     // Snapshot source depths so every problem of this pass sees the previous
     // pass (the order of problems and workers then cannot change results).
+    // Photometric passes of finer scales see the coarser scale's depths
+    // (for visibility restoration only: the geometric term is off there).
     std::vector<HostImage> depth_snapshot(model.images.size());
-    if (geometric) {
-      for (int idx : involved) {
-        const HostImage* d = source_depth(idx, scale);
-        if (d != nullptr) depth_snapshot[idx] = *d;
-        else if (!done_depth_at_scale[idx].Empty()) depth_snapshot[idx] = done_depth_at_scale[idx];
+    for (int idx : involved) {
+      const HostImage* d = source_depth(idx, scale);
+      const HostImage& size = views[idx].scales[scale].gray;
+      if (d != nullptr) {
+        depth_snapshot[idx] = d->width == size.width ? *d : ResampleNearest(*d, size.width, size.height);
+      } else if (!done_depth_at_scale[idx].Empty()) {
+        depth_snapshot[idx] = done_depth_at_scale[idx];
       }
     }
     std::atomic<size_t> next{0};
@@ -426,7 +431,7 @@ DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
             ps.K = sv.scales[scale].K;
             ps.src_from_ref = Compose(sv.world_to_cam, Inverse(ref.world_to_cam));
             ps.ref_from_src = Inverse(ps.src_from_ref);
-            if (geometric && !depth_snapshot[src].Empty()) ps.depth = &depth_snapshot[src];
+            if (!depth_snapshot[src].Empty()) ps.depth = &depth_snapshot[src];
             pp.sources.push_back(ps);
           }
           KernelParams params = options.ToKernelParams();
@@ -446,7 +451,7 @@ DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
           params.depth_max = dmax;
           params.anchor_max_radius = options.anchor_max_radius > 0
                                          ? options.anchor_max_radius
-                                         : (rs.gray.width + rs.gray.height) / 8;
+                                         : std::max(rs.gray.width, rs.gray.height) / 2;
           std::vector<Plane> init;
           ProblemState& st = state[i];
           if (geometric) {
@@ -475,6 +480,15 @@ DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
           st.depth_image.height = rs.gray.height;
           st.depth_image.data.resize(st.planes.size());
           for (size_t k = 0; k < st.planes.size(); ++k) st.depth_image.data[k] = st.planes[k].depth;
+          if (const char* dbg = std::getenv("DVP_DEBUG_DIR")) {  // DEBUG-REMOVE
+            Mat<float> m(rs.gray.width, rs.gray.height, 1);
+            for (int k = 0; k < rs.gray.width * rs.gray.height; ++k) m.Set(k / rs.gray.width, k % rs.gray.width, result.reliable[k]);
+            m.Write(std::string(dbg) + "/" + ref.name + "." + pass_name + ".reliable.bin");
+            for (int k = 0; k < rs.gray.width * rs.gray.height; ++k) m.Set(k / rs.gray.width, k % rs.gray.width, result.num_anchors[k]);
+            m.Write(std::string(dbg) + "/" + ref.name + "." + pass_name + ".nanchors.bin");
+            for (int k = 0; k < rs.gray.width * rs.gray.height; ++k) m.Set(k / rs.gray.width, k % rs.gray.width, result.anchor_planes[k].depth);
+            m.Write(std::string(dbg) + "/" + ref.name + "." + pass_name + ".aplane.bin");
+          }
           size_t num_reliable = 0, num_valid = 0;
           for (uint8_t r : result.reliable) num_reliable += r;
           for (float d : result.filtered_depth) num_valid += d > 0;

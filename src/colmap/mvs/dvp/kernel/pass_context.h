@@ -38,6 +38,9 @@ struct PixelState {
   uint8_t* reliable = nullptr;
   // kNumAnchors (x, y) pairs per pixel, and how many are set.
   int16_t* anchors = nullptr;
+  // The view masks of those anchors when they were found (S''_ij needs the
+  // anchors' visibility; a snapshot keeps the red-black updates race-free).
+  uint32_t* anchor_masks = nullptr;
   uint8_t* num_anchors = nullptr;
   // Plane fitted through the anchors' current 3D points (depth <= 0: none).
   Plane* anchor_planes = nullptr;
@@ -85,6 +88,20 @@ struct KernelParams {
   // Refinement.
   float depth_perturbation = 0.02f;     // relative
   float normal_perturbation = 0.3f;     // radians, at iteration 0
+
+  // Cross-view prior: visibility restoration by round-trip reprojection
+  // (epsilon px) and per-view anchor sets S''_ij.
+  bool visibility_restoration = true;
+  bool visibility_aware_anchors = true;
+  float restoration_max_error = 2.0f;
+
+  // Geometry-driven propagation and refinement.
+  bool normal_aggregation_propagation = true;
+  bool normal_aggregation_refinement = true;
+  bool epipolar_depth_intervals = true;
+  float interval_alpha = 1.0f;
+  float interval_beta = 4.0f;
+  int interval_mu = 3;
 
   // Geometric consistency.
   bool geometric = false;

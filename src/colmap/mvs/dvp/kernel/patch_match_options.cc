@@ -66,6 +66,10 @@ void DvpPatchMatchOptions::Check() const {
   CheckRange("reliable_max_cost", reliable_max_cost, 0.0, 2.0);
   CheckRange("reliable_margin", reliable_margin, 0.0, 2.0);
   CheckRange("depth_perturbation", depth_perturbation, 0.0, 1.0);
+  CheckRange("restoration_max_error", restoration_max_error, 0.0, 100.0);
+  CheckRange("interval_alpha", interval_alpha, 0.01, 100.0);
+  CheckRange("interval_beta", interval_beta, 0.01, 100.0);
+  CheckRange("interval_mu", interval_mu, 1, kMaxSourceViews);
   CheckRange("normal_perturbation_deg", normal_perturbation_deg, 0.0, 90.0);
   CheckRange("geom_consistency_regularizer", geom_consistency_regularizer, 0.0, 10.0);
   CheckRange("geom_consistency_max_cost", geom_consistency_max_cost, 0.0, 100.0);
@@ -92,6 +96,15 @@ KernelParams DvpPatchMatchOptions::ToKernelParams() const {
   p.reliable_margin = static_cast<float>(reliable_margin);
   p.num_iterations = num_iterations;
   p.depth_perturbation = static_cast<float>(depth_perturbation);
+  p.visibility_restoration = cross_view_prior && visibility_restoration;
+  p.visibility_aware_anchors = cross_view_prior && visibility_aware_anchors;
+  p.restoration_max_error = static_cast<float>(restoration_max_error);
+  p.normal_aggregation_propagation = geometry_prior && normal_aggregation_propagation;
+  p.normal_aggregation_refinement = geometry_prior && normal_aggregation_refinement;
+  p.epipolar_depth_intervals = geometry_prior && epipolar_depth_intervals;
+  p.interval_alpha = static_cast<float>(interval_alpha);
+  p.interval_beta = static_cast<float>(interval_beta);
+  p.interval_mu = interval_mu;
   p.normal_perturbation = static_cast<float>(normal_perturbation_deg * 3.14159265358979 / 180.0);
   p.geom_weight = static_cast<float>(geom_consistency_regularizer);
   p.geom_max_error = static_cast<float>(geom_consistency_max_cost);

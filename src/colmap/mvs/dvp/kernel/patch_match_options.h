@@ -45,12 +45,28 @@ struct DvpPatchMatchOptions {
   int anchor_patch_step = 2;         // paper: anchor B_s sampled every 2 px
   double lambda = 0.25;
   int min_anchors = 4;
-  int anchor_max_radius = -1;        // px at the current scale; -1: 1/8 of w + h
+  int anchor_max_radius = -1;        // px at the current scale; -1: half the long side
   double reliable_max_cost = 0.5;
   double reliable_margin = 0.1;
 
+  // Cross-view prior (visibility maps): restoration by round-trip
+  // reprojection within epsilon px, and per-view anchor sets S''_ij.
+  bool cross_view_prior = true;  // off: both parts off (the paper's w/o Cro.)
+  bool visibility_restoration = true;
+  bool visibility_aware_anchors = true;
+  double restoration_max_error = 2.0;  // epsilon
+
+  // Geometry-driven propagation and refinement.
+  bool geometry_prior = true;  // off: all three parts off (w/o Geo.)
+  bool normal_aggregation_propagation = true;
+  bool normal_aggregation_refinement = true;
+  bool epipolar_depth_intervals = true;
+  double interval_alpha = 1.0;
+  double interval_beta = 4.0;
+  int interval_mu = 3;
+
   // Refinement.
-  double depth_perturbation = 0.02;
+  double depth_perturbation = 0.02;  // the fixed ratio epipolar intervals replace
   double normal_perturbation_deg = 15;
 
   // Geometric consistency: cost + geom_consistency_regularizer * min(err, max).

@@ -6,6 +6,7 @@
 
 #include "colmap/mvs/dvp/kernel/anchors.h"
 #include "colmap/mvs/dvp/kernel/epipolar.h"
+#include "colmap/mvs/dvp/kernel/geometry_priors.h"
 #include "colmap/mvs/dvp/kernel/matching_cost.h"
 #include "colmap/mvs/dvp/kernel/pass_context.h"
 #include "colmap/mvs/dvp/kernel/view_selection.h"
@@ -19,6 +20,7 @@ namespace dvp {
 struct PatchSet {
   RefPatch centre;
   RefPatch anchors[kNumAnchors];
+  uint32_t anchor_masks[kNumAnchors];  // views each anchor is visible in
   int num_anchors = 0;
   bool deformable = false;
 };
@@ -42,7 +44,11 @@ DVP_HD void GatherPatchSet(const PassContext& ctx, int x, int y, PatchSet* ps) {
     RefPatch& patch = ps->anchors[ps->num_anchors];
     GatherRefPatch(ctx.ref, anchors[2 * a], anchors[2 * a + 1], p.patch_radius,
                    p.anchor_patch_step, p.sigma_color, p.sigma_spatial, &patch);
-    if (patch.valid) ++ps->num_anchors;
+    if (patch.valid) {
+      ps->anchor_masks[ps->num_anchors] =
+          p.visibility_aware_anchors ? ctx.state.anchor_masks[kNumAnchors * idx + a] : ~0u;
+      ++ps->num_anchors;
+    }
   }
   if (ps->num_anchors == 0) {
     ps->deformable = false;
@@ -53,7 +59,8 @@ DVP_HD void GatherPatchSet(const PassContext& ctx, int x, int y, PatchSet* ps) {
 
 // m_ij for one hypothesis in source view j: the regular cost, or the
 // deformable m = lambda m(p, B_p) + (1 - lambda) mean_s m(s, B_s), every
-// patch warped by p's plane; plus the geometric-consistency term.
+// patch warped by p's plane, over the anchors visible in view j (S''_ij;
+// with none visible, the centre patch alone); plus the geometric term.
 DVP_HD float ViewCost(const PassContext& ctx, const PatchSet& ps, int j, const Plane& plane,
                       float u, float v) {
   const KernelParams& p = ctx.params;
@@ -65,8 +72,13 @@ DVP_HD float ViewCost(const PassContext& ctx, const PatchSet& ps, int j, const P
     cost = PatchCost(ps.centre, view.image, H);
     if (ps.deformable) {
       float sum = 0;
-      for (int a = 0; a < ps.num_anchors; ++a) sum += PatchCost(ps.anchors[a], view.image, H);
-      cost = p.lambda * cost + (1.0f - p.lambda) * sum / ps.num_anchors;
+      int num = 0;
+      for (int a = 0; a < ps.num_anchors; ++a) {
+        if (!((ps.anchor_masks[a] >> j) & 1u)) continue;
+        sum += PatchCost(ps.anchors[a], view.image, H);
+        ++num;
+      }
+      if (num > 0) cost = p.lambda * cost + (1.0f - p.lambda) * sum / num;
     }
   }
   if (p.geometric && view.depth.data != nullptr) {
@@ -117,34 +129,61 @@ DVP_HD void RegionOffset(int r, int k, int* dx, int* dy) {
 }
 
 // The neighbour plane of lowest cost in each region, moved to p along its
-// own plane.
+// own plane. With normal aggregation, only planes whose normal faces every
+// view that sees p (the pixel's visibility mask) compete.
 DVP_HD int PropagationCandidates(const PassContext& ctx, int x, int y, Plane* out) {
+  const float u = static_cast<float>(x), v = static_cast<float>(y);
+  const Vec3 ray = PixelRay(ctx.K, u, v);
+  const uint32_t mask = ctx.params.normal_aggregation_propagation
+                            ? ctx.state.view_masks[PixelIndex(ctx, x, y)]
+                            : 0u;
   int num = 0;
   for (int r = 0; r < kNumPropagationCandidates; ++r) {
-    int best = -1, bx = 0, by = 0;
+    Plane best_plane;
     float best_cost = 1e30f;
+    bool found = false;
     for (int k = 0; k < RegionSamples(r); ++k) {
       int dx, dy;
       RegionOffset(r, k, &dx, &dy);
       const int nx = x + dx, ny = y + dy;
       if (!InImage(ctx, nx, ny)) continue;
       const int n = PixelIndex(ctx, nx, ny);
-      if (ctx.state.costs[n] < best_cost) {
-        best_cost = ctx.state.costs[n];
-        best = n;
-        bx = nx;
-        by = ny;
-      }
+      if (!(ctx.state.costs[n] < best_cost)) continue;
+      Plane plane = ctx.state.planes[n];
+      const float d = DepthOnPlane(ctx.K, plane, static_cast<float>(nx), static_cast<float>(ny), u, v);
+      if (InDepthRange(ctx.params, d)) plane.depth = d;
+      if (Dot(plane.n, ray) >= 0) continue;
+      if (mask != 0 && !NormalFacesViews(ctx, plane.n, plane.depth * ray, mask)) continue;
+      best_cost = ctx.state.costs[n];
+      best_plane = plane;
+      found = true;
     }
-    if (best < 0) continue;
-    Plane plane = ctx.state.planes[best];
-    const float d = DepthOnPlane(ctx.K, plane, static_cast<float>(bx), static_cast<float>(by),
-                                 static_cast<float>(x), static_cast<float>(y));
-    if (InDepthRange(ctx.params, d)) plane.depth = d;
-    if (Dot(plane.n, PixelRay(ctx.K, static_cast<float>(x), static_cast<float>(y))) >= 0) continue;
-    out[num++] = plane;
+    if (found) out[num++] = best_plane;
   }
   return num;
+}
+
+// Visibility map restoration: a view that view selection judged invisible
+// (w_ij = 0) is visible after all when p, projected into it with its depth
+// and back with the source's depth there, returns within epsilon pixels. It
+// then gets the weight of a view that matches at the good-cost threshold.
+DVP_HD void RestoreVisibility(const PassContext& ctx, int x, int y, float depth, float* weights,
+                              uint32_t* mask) {
+  const KernelParams& p = ctx.params;
+  const float good = GoodCostThreshold(p);
+  const float restored_weight = expf(-good * good / 0.32f);
+  for (int j = 0; j < ctx.num_views; ++j) {
+    if (((*mask >> j) & 1u) || ctx.views[j].depth.data == nullptr) continue;
+    const SourceView& view = ctx.views[j];
+    float src_depth, projected_depth;
+    const float err = ReprojectionError(ctx.K, view.K, view.src_from_ref, view.ref_from_src,
+                                        view.depth, static_cast<float>(x), static_cast<float>(y),
+                                        depth, &src_depth, &projected_depth);
+    if (err >= 0 && err <= p.restoration_max_error) {
+      weights[j] = restored_weight;
+      *mask |= 1u << j;
+    }
+  }
 }
 
 // Initial cost of the current (random or given) plane: mean over the best
@@ -215,6 +254,7 @@ DVP_HD void UpdatePixel(const PassContext& ctx, int x, int y) {
   SelectViews(costs, first_candidate < last_candidate ? first_candidate : 0,
               first_candidate < last_candidate ? last_candidate : 1, ctx.num_views,
               ctx.state.view_masks[idx], p, weights, &mask);
+  if (p.visibility_restoration) RestoreVisibility(ctx, x, y, hyps[0].depth, weights, &mask);
 
   int best = 0;
   float best_cost = AggregateCost(costs.c[0], weights, ctx.num_views);
@@ -228,12 +268,31 @@ DVP_HD void UpdatePixel(const PassContext& ctx, int x, int y) {
   Plane plane = hyps[best];
 
   // Refinement: random and perturbed depths and normals around the best.
+  // With the geometry prior, normals stay in the visible hemisphere and the
+  // perturbed depth comes from the epipolar depth intervals instead of a
+  // fixed ratio.
   const float angle = p.normal_perturbation / static_cast<float>(1 << (p.iteration < 8 ? p.iteration : 8));
   const float rand_depth = RandomDepth(p, &rng);
-  const Vec3 rand_normal = RandomFacingNormal(&rng, ray);
+  const Vec3 X = plane.depth * ray;
+  const bool constrain_normals = p.normal_aggregation_refinement;
+  const Vec3 rand_normal =
+      constrain_normals ? SampleVisibleNormal(ctx, &rng, X, mask) : RandomFacingNormal(&rng, ray);
   float pert_depth = plane.depth * (1.0f + p.depth_perturbation * (2.0f * rng.Uniform() - 1.0f));
+  DepthIntervals intervals;
+  if (p.epipolar_depth_intervals &&
+      EpipolarDepthIntervals(ctx, u, v, plane.depth, mask, p.interval_alpha, p.interval_beta,
+                             p.interval_mu, &intervals)) {
+    const float t = rng.Uniform();
+    pert_depth = rng.Uniform() < 0.5f
+                     ? intervals.left_min + t * (intervals.left_max - intervals.left_min)
+                     : intervals.right_min + t * (intervals.right_max - intervals.right_min);
+  }
   if (!InDepthRange(p, pert_depth)) pert_depth = plane.depth;
-  const Vec3 pert_normal = PerturbNormal(&rng, plane.n, angle, ray);
+  Vec3 pert_normal = PerturbNormal(&rng, plane.n, angle, ray);
+  if (constrain_normals && !NormalFacesViews(ctx, pert_normal, X, mask)) {
+    pert_normal = NormalFacesViews(ctx, plane.n, X, mask) ? plane.n
+                                                          : SampleVisibleNormal(ctx, &rng, X, mask);
+  }
   Plane refined[6];
   refined[0].depth = rand_depth;  refined[0].n = plane.n;
   refined[1].depth = plane.depth; refined[1].n = rand_normal;

@@ -1,0 +1,183 @@
+#include "colmap/mvs/dvp/kernel/geometry_priors.h"
+
+#include <gtest/gtest.h>
+
+#include "colmap/mvs/dvp/kernel/pixel_update.h"
+#include "colmap/mvs/dvp/kernel/test_scene.h"
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+namespace {
+
+// Random source cameras around the reference, looking roughly the same way.
+std::vector<SourceView> RandomViews(Rng* rng, int n) {
+  std::vector<SourceView> views(n);
+  for (auto& v : views) {
+    const Vec3 c = MakeVec3(2.0f * (rng->Uniform() - 0.5f), 1.0f * (rng->Uniform() - 0.5f),
+                            0.6f * (rng->Uniform() - 0.5f));
+    v.src_from_ref = testing::TranslatedCamera(c);
+    v.ref_from_src = testing::TranslatedCamera(-c);
+    v.K = Intrinsics{500, 500, 320, 240};
+  }
+  return views;
+}
+
+// Property test: sampled normals never face away from a camera that sees
+// the point, whatever the poses.
+TEST(SampleVisibleNormal, NeverFacesAwayFromAVisibleCamera) {
+  Rng rng = Rng::ForPixel(11, 12, 13);
+  int constrained = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<SourceView> views = RandomViews(&rng, 1 + static_cast<int>(6 * rng.Uniform()));
+    PassContext ctx;
+    ctx.views = views.data();
+    ctx.num_views = static_cast<int>(views.size());
+    const Vec3 X = MakeVec3(2.0f * (rng.Uniform() - 0.5f), rng.Uniform() - 0.5f,
+                            1.0f + 4.0f * rng.Uniform());
+    const uint32_t mask = (1u << ctx.num_views) - 1;
+    for (int s = 0; s < 50; ++s) {
+      const Vec3 n = SampleVisibleNormal(ctx, &rng, X, mask);
+      EXPECT_NEAR(Norm(n), 1.0f, 1e-4f);
+      EXPECT_LE(Dot(n, X), 0.0f);
+      for (const SourceView& v : views) EXPECT_LE(Dot(n, X - SourceCentre(v)), 1e-5f);
+      EXPECT_TRUE(NormalFacesViews(ctx, n, X, mask));
+    }
+    // Unconstrained reference-hemisphere samples often violate some view:
+    // the constraint is not vacuous.
+    for (int s = 0; s < 50; ++s) {
+      constrained += !NormalFacesViews(ctx, RandomFacingNormal(&rng, X), X, mask);
+    }
+  }
+  EXPECT_GT(constrained, 100);
+}
+
+TEST(EpipolarDepthIntervals, OrderStatisticsAcrossViews) {
+  Rng rng = Rng::ForPixel(1, 2, 3);
+  std::vector<SourceView> views = RandomViews(&rng, 5);
+  PassContext ctx;
+  ctx.K = Intrinsics{500, 500, 320, 240};
+  ctx.views = views.data();
+  ctx.num_views = 5;
+  const float u = 300, v = 200, depth = 3.0f;
+  DepthIntervals iv;
+  ASSERT_TRUE(EpipolarDepthIntervals(ctx, u, v, depth, 0b11111u, 1.0f, 4.0f, 3, &iv));
+  EXPECT_LT(iv.left_min, iv.left_max);
+  EXPECT_LT(iv.left_max, depth);
+  EXPECT_GT(iv.right_min, depth);
+  EXPECT_LT(iv.right_min, iv.right_max);
+  // A depth inside the right interval moves the match by at least alpha in
+  // at least mu = 3 views and by at most alpha + beta in at least 3 views.
+  for (float d : {iv.right_min + 1e-4f, 0.5f * (iv.right_min + iv.right_max), iv.right_max - 1e-4f}) {
+    int at_least_alpha = 0, at_most_alpha_beta = 0;
+    for (const SourceView& view : views) {
+      const EpipolarRay e = MakeEpipolarRay(ctx.K, view.K, view.src_from_ref, u, v);
+      float u0, v0, u1, v1;
+      ASSERT_TRUE(EpipolarPoint(e, depth, &u0, &v0));
+      ASSERT_TRUE(EpipolarPoint(e, d, &u1, &v1));
+      const float moved = std::hypot(u1 - u0, v1 - v0);
+      at_least_alpha += moved >= 1.0f - 1e-3f;
+      at_most_alpha_beta += moved <= 5.0f + 1e-3f;
+    }
+    EXPECT_GE(at_least_alpha, 3);
+    EXPECT_GE(at_most_alpha_beta, 3);
+  }
+  // Invisible views do not count: with one view the intervals are its own.
+  ASSERT_TRUE(EpipolarDepthIntervals(ctx, u, v, depth, 0b00100u, 1.0f, 4.0f, 3, &iv));
+  const EpipolarRay e = MakeEpipolarRay(ctx.K, views[2].K, views[2].src_from_ref, u, v);
+  EXPECT_NEAR(iv.left_max, EpipolarShiftDepth(e, depth, -1.0f), 1e-5f);
+  EXPECT_NEAR(iv.right_max, EpipolarShiftDepth(e, depth, 5.0f), 1e-5f);
+}
+
+// Two-plane occlusion scene: the reference sees a far wall (z = 4); source
+// view 0 sits behind a near occluder that hides the left half of what the
+// reference sees. Round-trip reprojection restores exactly the pixels that
+// the source really sees.
+TEST(RestoreVisibility, RestoresVisiblePixelsOnly) {
+  const int w = 80, h = 60;
+  const Intrinsics K = testing::TestIntrinsics(w, h);
+  std::vector<SourceView> views(1);
+  views[0].K = K;
+  views[0].src_from_ref = testing::TranslatedCamera(MakeVec3(0.5f, 0, 0));
+  views[0].ref_from_src = testing::TranslatedCamera(MakeVec3(-0.5f, 0, 0));
+  // The source's depth map: wall at 4 m, except where an occluder at 1 m
+  // covers its columns below 40.
+  std::vector<float> src_depth(w * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) src_depth[y * w + x] = x < 40 ? 1.0f : 4.0f;
+  views[0].depth = ImageView{src_depth.data(), w, h};
+  PassContext ctx;
+  ctx.K = K;
+  ctx.views = views.data();
+  ctx.num_views = 1;
+  int restored_visible = 0, restored_occluded = 0, visible = 0, occluded = 0;
+  for (int x = 0; x < w; ++x) {
+    const int y = 30;
+    float su, sv;
+    const Vec3 X = 4.0f * PixelRay(K, static_cast<float>(x), static_cast<float>(y));
+    if (!ProjectPoint(K, Apply(views[0].src_from_ref, X), &su, &sv) || su < 0 || su > w - 1) continue;
+    const bool truly_visible = static_cast<int>(su + 0.5f) >= 40;
+    float weights[kMaxSourceViews] = {0};
+    uint32_t mask = 0;
+    RestoreVisibility(ctx, x, y, 4.0f, weights, &mask);
+    const bool restored = mask & 1u;
+    if (truly_visible) {
+      ++visible;
+      restored_visible += restored;
+    } else {
+      ++occluded;
+      restored_occluded += restored;
+    }
+    EXPECT_EQ(restored, weights[0] > 0);
+  }
+  ASSERT_GT(visible, 5);
+  ASSERT_GT(occluded, 5);
+  EXPECT_EQ(restored_visible, visible);
+  EXPECT_EQ(restored_occluded, 0);
+}
+
+// S''_ij: an anchor invisible in view j does not enter view j's cost.
+TEST(ViewCost, DropsAnchorsInvisibleInTheView) {
+  testing::TexturedPlane plane;
+  const int w = 96, h = 72;
+  const Intrinsics K = testing::TestIntrinsics(w, h);
+  const HostImage ref = testing::RenderPlane(plane, K, Rigid(), w, h);
+  std::vector<HostImage> imgs;
+  std::vector<SourceView> views(2);
+  for (int j = 0; j < 2; ++j) {
+    views[j].K = K;
+    views[j].src_from_ref = testing::TranslatedCamera(MakeVec3(j == 0 ? 0.25f : -0.25f, 0, 0));
+    views[j].ref_from_src = testing::TranslatedCamera(MakeVec3(j == 0 ? -0.25f : 0.25f, 0, 0));
+    imgs.push_back(testing::RenderPlane(plane, K, views[j].src_from_ref, w, h));
+  }
+  // View 1 shows garbage where anchor 0's patch lands.
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < 30; ++x) imgs[1].data[y * w + x] = ((x * 7 + y * 13) % 5) / 5.0f;
+  for (int j = 0; j < 2; ++j) views[j].image = ImageView{imgs[j].data.data(), w, h};
+  PassContext ctx;
+  ctx.ref = ImageView{ref.data.data(), w, h};
+  ctx.K = K;
+  ctx.views = views.data();
+  ctx.num_views = 2;
+  PatchSet ps;
+  ps.deformable = true;
+  GatherRefPatch(ctx.ref, 48, 36, 5, 5, 0.2f, 5.0f, &ps.centre);
+  GatherRefPatch(ctx.ref, 20, 36, 5, 2, 0.2f, 5.0f, &ps.anchors[0]);
+  GatherRefPatch(ctx.ref, 70, 36, 5, 2, 0.2f, 5.0f, &ps.anchors[1]);
+  ps.num_anchors = 2;
+  Plane truth;
+  truth.depth = 2.0f;
+  ps.anchor_masks[0] = 0b11u;
+  ps.anchor_masks[1] = 0b11u;
+  const float with_invisible = ViewCost(ctx, ps, 1, truth, 48, 36);
+  ps.anchor_masks[0] = 0b01u;  // anchor 0 invisible in view 1
+  const float without = ViewCost(ctx, ps, 1, truth, 48, 36);
+  EXPECT_LT(without, with_invisible - 0.1f);
+  // View 0 still uses both anchors.
+  EXPECT_LT(ViewCost(ctx, ps, 0, truth, 48, 36), 0.1f);
+}
+
+}  // namespace
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap
