@@ -7,3 +7,11 @@ endif()
 dvp_add_test(undistorter_rescale_test
   SRCS undistorter_rescale_test.cc
   LINK_LIBS colmap_image colmap_scene colmap_controllers)
+
+# End-to-end on the tiny benchmark scene, CPU backend: priors, kernel, stock
+# fusion, evaluation; F1 floor and the effect of anchors.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME dvp_pipeline_tiny_cpu
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/dvp_pipeline_test.py"
+          "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/dvp_pipeline_tiny_cpu")
+set_tests_properties(dvp_pipeline_tiny_cpu PROPERTIES TIMEOUT 1800 RUN_SERIAL TRUE)

@@ -1,0 +1,17 @@
+// Every output goes to `<path>.tmp` first and is renamed over `path`, so a
+// crash or a full disk never leaves a half-written result that looks valid.
+#pragma once
+
+#include <string>
+
+namespace colmap {
+class Bitmap;
+namespace dvp_eval {
+
+void WriteFileAtomically(const std::string& path, const std::string& contents);
+
+// PNG whatever the extension of `path`.
+void WritePngAtomically(const std::string& path, const Bitmap& bitmap);
+
+}  // namespace dvp_eval
+}  // namespace colmap

@@ -1,0 +1,344 @@
+#include "colmap/mvs/dvp/priors/prior_extractor.h"
+
+#include "colmap/mvs/dvp/priors/edges.h"
+#include "colmap/mvs/dvp/priors/prior_io.h"
+#include "colmap/scene/reconstruction.h"
+#include "colmap/sensor/bitmap.h"
+#include "colmap/util/logging.h"
+#include "colmap/util/threading.h"
+#include "colmap/util/timer.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <limits>
+#include <mutex>
+#include <sstream>
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Below this fraction of inlying SfM points an alignment is reported as
+// doubtful (the monocular map may not fit the scene).
+constexpr double kDoubtfulInlierFraction = 0.5;
+
+std::string Percent(double fraction) {
+  std::ostringstream out;
+  out.precision(1);
+  out << std::fixed << 100.0 * fraction << "%";
+  return out.str();
+}
+
+Grid<float> ReadGrayImage(const std::string& path) {
+  Bitmap bitmap;
+  THROW_CHECK(bitmap.Read(path, /*as_rgb=*/false))
+      << "Cannot read image " << path
+      << ": missing or not an image. The workspace's images/ folder must hold "
+         "every image of sparse/.";
+  Grid<float> gray(bitmap.Width(), bitmap.Height());
+  for (int y = 0; y < gray.height; ++y) {
+    const uint8_t* line = bitmap.GetScanline(y);
+    for (int x = 0; x < gray.width; ++x) gray(x, y) = line[x];
+  }
+  return gray;
+}
+
+std::string FindDepthMapFile(const std::string& depth_maps_dir,
+                             const std::string& image_name) {
+  for (const char* kind : {".geometric.bin", ".photometric.bin"}) {
+    const fs::path path = fs::path(depth_maps_dir) / (image_name + kind);
+    if (fs::is_regular_file(path)) return path.string();
+  }
+  return "";
+}
+
+struct Workspace {
+  std::string images_dir;
+  std::string mono_dir;
+  std::string depth_maps_dir;
+  std::string priors_dir;
+  bool use_mono = true;
+  MapKind mono_kind = MapKind::kInverseDepth;
+};
+
+ImagePriorInput LoadImageInput(const Workspace& workspace,
+                               const Reconstruction& reconstruction,
+                               const Image& image) {
+  ImagePriorInput input;
+  input.name = image.Name();
+  const Camera& camera = reconstruction.Camera(image.CameraId());
+  const std::string image_path =
+      (fs::path(workspace.images_dir) / image.Name()).string();
+  input.gray = ReadGrayImage(image_path);
+  THROW_CHECK(input.gray.width == static_cast<int>(camera.width) &&
+              input.gray.height == static_cast<int>(camera.height))
+      << "Image " << image_path << " is " << input.gray.width << "x"
+      << input.gray.height << " but its camera in sparse/ is " << camera.width
+      << "x" << camera.height
+      << ": the workspace is inconsistent; re-run image_undistorter.";
+  input.intrinsics.fx = camera.FocalLengthX();
+  input.intrinsics.fy = camera.FocalLengthY();
+  input.intrinsics.cx = camera.PrincipalPointX();
+  input.intrinsics.cy = camera.PrincipalPointY();
+
+  std::string depth_path;
+  Grid<float> raw;
+  if (workspace.use_mono) {
+    depth_path = FindMonoDepthFile(workspace.mono_dir, image.Name());
+    THROW_CHECK(!depth_path.empty())
+        << "No monocular depth map for image " << image.Name() << " in "
+        << workspace.mono_dir << " (looked for " << image.Name()
+        << ".{npy,pfm,png,bin} and the same without the image extension). "
+           "Run tools/depth_anything_v2.py on the workspace, or pass "
+           "--DvpPriors.coarse_depth_source depth_maps.";
+    raw = ToInverseDepth(ReadScalarMap(depth_path), workspace.mono_kind);
+  } else {
+    depth_path = FindDepthMapFile(workspace.depth_maps_dir, image.Name());
+    THROW_CHECK(!depth_path.empty())
+        << "No depth map for image " << image.Name() << " in "
+        << workspace.depth_maps_dir << " (looked for " << image.Name()
+        << ".geometric.bin and .photometric.bin). Run patch_match_stereo "
+           "first, or provide monocular maps in "
+        << workspace.mono_dir << ".";
+    raw = ToInverseDepth(ReadFloatMat(depth_path), MapKind::kDepth);
+    input.metric = true;
+  }
+  input.inverse_depth =
+      ResampleToSize(raw, input.gray.width, input.gray.height, depth_path);
+
+  for (const Point2D& point2D : image.Points2D()) {
+    if (!point2D.HasPoint3D()) continue;
+    const Eigen::Vector3d in_camera =
+        image.CamFromWorld() * reconstruction.Point3D(point2D.point3D_id).xyz;
+    if (in_camera.z() > 0) {
+      input.points.push_back({point2D.xy.x(), point2D.xy.y(), in_camera.z()});
+    }
+  }
+  return input;
+}
+
+void RemoveQuietly(const std::string& path) {
+  std::error_code error;
+  fs::remove(path, error);
+}
+
+}  // namespace
+
+ImagePrior ComputeImagePrior(const ImagePriorInput& input,
+                             const DvpPriorOptions& options) {
+  THROW_CHECK_EQ(input.gray.width, input.inverse_depth.width);
+  THROW_CHECK_EQ(input.gray.height, input.inverse_depth.height);
+  ImagePrior prior;
+  EdgeOptions edge_options;
+  edge_options.smoothing = options.edge_smoothing;
+  edge_options.min_threshold = options.edge_min_threshold;
+  edge_options.noise_factor = options.edge_noise_factor;
+  prior.edges = DetectEdges(input.gray, edge_options);
+
+  if (input.metric) {
+    prior.inverse_depth = input.inverse_depth;
+    prior.aligned = true;
+  } else {
+    prior.alignment =
+        AlignToPoints(input.inverse_depth, input.points,
+                      options.min_alignment_points,
+                      options.alignment_inlier_threshold);
+    if (prior.alignment.success) {
+      prior.inverse_depth = ApplyAlignment(input.inverse_depth, prior.alignment);
+      prior.aligned = true;
+      const double inliers =
+          static_cast<double>(prior.alignment.num_inliers) /
+          prior.alignment.num_points;
+      if (inliers < kDoubtfulInlierFraction) {
+        prior.warning = "only " + Percent(inliers) +
+                        " of its SfM points fit the aligned monocular depth";
+      }
+    } else {
+      // Without points the shift is unknown; a zero shift is the best guess
+      // for relative inverse depth, and all the metric output is withheld.
+      Alignment identity;
+      prior.inverse_depth = ApplyAlignment(input.inverse_depth, identity);
+      prior.warning =
+          "only " + std::to_string(prior.alignment.num_points) +
+          " SfM points with depth (need " +
+          std::to_string(options.min_alignment_points) +
+          "), so its depth prior is written as invalid (zeros) and its labels "
+          "come from the unaligned monocular map";
+    }
+  }
+  prior.depth = prior.aligned
+                    ? InverseToDepth(prior.inverse_depth)
+                    : Grid<float>(input.gray.width, input.gray.height, 0.0f);
+  prior.areas = ComputeHomogeneousAreas(prior.edges, prior.inverse_depth,
+                                        input.intrinsics, options);
+  return prior;
+}
+
+void WriteImagePrior(const std::string& priors_dir,
+                     const std::string& image_name,
+                     const ImagePrior& prior,
+                     const Grid<float>& gray,
+                     const bool write_previews) {
+  const std::string depth_path = PriorDepthPath(priors_dir, image_name);
+  const std::string edges_path = EdgeMapPath(priors_dir, image_name);
+  const std::string labels_path = LabelMapPath(priors_dir, image_name);
+  try {
+    WriteFloatMat(depth_path, prior.depth);
+    Grid<uint8_t> edges = prior.edges;
+    for (uint8_t& value : edges.data) value = value ? 255 : 0;
+    WriteGrayPng(edges_path, edges);
+    WriteLabelMap(labels_path, prior.areas.labels);
+  } catch (...) {
+    RemoveQuietly(depth_path);
+    RemoveQuietly(edges_path);
+    RemoveQuietly(labels_path);
+    throw;
+  }
+  if (write_previews) {
+    WriteRgbPng(PreviewPath(priors_dir, image_name, "regions"),
+                RenderLabels(prior.areas.dispersed));
+    WriteRgbPng(PreviewPath(priors_dir, image_name, "eroded"),
+                RenderLabels(prior.areas.eroded));
+    WriteRgbPng(PreviewPath(priors_dir, image_name, "dilated"),
+                RenderLabels(prior.areas.dilated));
+    WriteRgbPng(PreviewPath(priors_dir, image_name, "labels"),
+                RenderLabels(prior.areas.labels, &gray));
+    WriteGrayPng(PreviewPath(priors_dir, image_name, "inverse_depth"),
+                 RenderInverseDepth(prior.inverse_depth));
+  }
+}
+
+DvpPriorExtractor::DvpPriorExtractor(const DvpPriorOptions& options,
+                                     std::string workspace_path)
+    : options_(options), workspace_path_(std::move(workspace_path)) {}
+
+PriorExtractionSummary DvpPriorExtractor::Run() {
+  THROW_CHECK(options_.Check()) << "Invalid DvpPriors options.";
+  const fs::path root(workspace_path_);
+  const fs::path sparse = root / "sparse";
+  THROW_CHECK(fs::is_directory(sparse) && fs::is_directory(root / "images"))
+      << workspace_path_
+      << " is not a COLMAP dense workspace: it needs images/ and sparse/ "
+         "(run image_undistorter to make one).";
+
+  Workspace workspace;
+  workspace.images_dir = (root / "images").string();
+  workspace.mono_dir = options_.mono_depth_path.empty()
+                           ? (root / "mono_depth").string()
+                           : options_.mono_depth_path;
+  workspace.depth_maps_dir = (root / "stereo" / "depth_maps").string();
+  workspace.priors_dir = PriorsDirectory(workspace_path_);
+  workspace.mono_kind = options_.mono_depth_type == "depth"
+                            ? MapKind::kDepth
+                            : MapKind::kInverseDepth;
+  if (options_.coarse_depth_source.empty()) {
+    workspace.use_mono = fs::is_directory(workspace.mono_dir);
+  } else {
+    workspace.use_mono = options_.coarse_depth_source == "mono";
+  }
+  if (workspace.use_mono) {
+    THROW_CHECK(fs::is_directory(workspace.mono_dir))
+        << "Monocular depth folder " << workspace.mono_dir
+        << " does not exist. Run tools/depth_anything_v2.py, set "
+           "--DvpPriors.mono_depth_path, or use "
+           "--DvpPriors.coarse_depth_source depth_maps.";
+  } else {
+    THROW_CHECK(fs::is_directory(workspace.depth_maps_dir))
+        << "Neither monocular maps (" << workspace.mono_dir
+        << ") nor depth maps (" << workspace.depth_maps_dir
+        << ") exist. Run tools/depth_anything_v2.py on the workspace, or "
+           "patch_match_stereo first.";
+  }
+  LOG(INFO) << "Coarse depth: "
+            << (workspace.use_mono
+                    ? "monocular maps in " + workspace.mono_dir + " (" +
+                          options_.mono_depth_type + ")"
+                    : "depth maps in " + workspace.depth_maps_dir);
+
+  Reconstruction reconstruction;
+  reconstruction.Read(sparse.string());
+  std::vector<image_t> image_ids;
+  for (const auto& [image_id, image] : reconstruction.Images()) {
+    image_ids.push_back(image_id);
+  }
+  std::sort(image_ids.begin(), image_ids.end(), [&](image_t a, image_t b) {
+    return reconstruction.Image(a).Name() < reconstruction.Image(b).Name();
+  });
+
+  PriorExtractionSummary summary;
+  summary.num_images = static_cast<int>(image_ids.size());
+  std::mutex mutex;
+  std::atomic<int> finished(0);
+  const auto process = [&](const image_t image_id) {
+    const Image& image = reconstruction.Image(image_id);
+    const std::string& name = image.Name();
+    const auto progress = [&]() {
+      return "[" + std::to_string(++finished) + "/" +
+             std::to_string(summary.num_images) + "] " + name + ": ";
+    };
+    if (!options_.overwrite && PriorOutputsExist(workspace.priors_dir, name)) {
+      std::lock_guard<std::mutex> lock(mutex);
+      ++summary.num_skipped;
+      LOG(INFO) << progress() << "done earlier, skipped";
+      return;
+    }
+    Timer timer;
+    timer.Start();
+    try {
+      const ImagePriorInput input =
+          LoadImageInput(workspace, reconstruction, image);
+      const ImagePrior prior = ComputeImagePrior(input, options_);
+      WriteImagePrior(workspace.priors_dir, name, prior, input.gray,
+                      options_.write_previews);
+      const HomogeneousAreas& areas = prior.areas;
+      size_t labelled = 0;
+      for (const int32_t label : areas.labels.data) labelled += label >= 0;
+      std::ostringstream line;
+      line << areas.num_dispersed << " regions > eta, " << areas.num_splits
+           << " splits, " << areas.num_merges << " merges, "
+           << areas.num_filtered << " px filtered -> " << areas.num_areas
+           << " areas (" << areas.num_reliable << " reliable), "
+           << Percent(static_cast<double>(labelled) / areas.labels.Size())
+           << " labelled; ";
+      if (input.metric) {
+        line << "metric depth maps";
+      } else if (prior.alignment.success) {
+        line << "aligned to " << prior.alignment.num_inliers << "/"
+             << prior.alignment.num_points << " SfM points (median residual "
+             << Percent(prior.alignment.median_residual) << ", scale "
+             << prior.alignment.scale << ", shift " << prior.alignment.shift
+             << ")";
+      } else {
+        line << "not aligned";
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      ++summary.num_written;
+      LOG(INFO) << progress() << line.str() << " in " << std::fixed
+                << std::setprecision(1) << timer.ElapsedSeconds() << " s";
+      if (!prior.warning.empty()) {
+        LOG(WARNING) << "Image " << name << ": " << prior.warning << ".";
+      }
+    } catch (const std::exception& error) {
+      std::lock_guard<std::mutex> lock(mutex);
+      summary.failed.push_back(name + ": " + error.what());
+      LOG(ERROR) << progress() << "FAILED, nothing written: " << error.what();
+    }
+  };
+
+  ThreadPool pool(GetEffectiveNumThreads(options_.num_threads));
+  for (const image_t image_id : image_ids) {
+    pool.AddTask(process, image_id);
+  }
+  pool.Wait();
+  return summary;
+}
+
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap

@@ -1,0 +1,45 @@
+#include "colmap/mvs/dvp/priors/prior_options.h"
+
+#include "colmap/util/logging.h"
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+
+bool DvpPriorOptions::Check() const {
+  if (mono_depth_type != "inverse_depth" && mono_depth_type != "depth") {
+    LOG(ERROR) << "DvpPriors.mono_depth_type must be inverse_depth or depth, "
+                  "not '"
+               << mono_depth_type << "'.";
+    return false;
+  }
+  if (!coarse_depth_source.empty() && coarse_depth_source != "mono" &&
+      coarse_depth_source != "depth_maps") {
+    LOG(ERROR) << "DvpPriors.coarse_depth_source must be mono, depth_maps or "
+                  "empty (automatic), not '"
+               << coarse_depth_source << "'.";
+    return false;
+  }
+  CHECK_OPTION_GE(min_region_size, 3);
+  CHECK_OPTION_GE(sigma, -1.0);
+  CHECK_OPTION_LE(sigma, 1.0);
+  CHECK_OPTION_GT(gamma, 0.0);
+  CHECK_OPTION_GE(kappa, 0.0);
+  CHECK_OPTION_LE(kappa, 1.0);
+  CHECK_OPTION_GT(delta, 0.0);
+  CHECK_OPTION_GT(epsilon, 0.0);
+  CHECK_OPTION_GT(similarity_offset_scale, 0.0);
+  CHECK_OPTION_GE(edge_smoothing, 0.0);
+  CHECK_OPTION_GE(edge_min_threshold, 0.0);
+  CHECK_OPTION_GE(edge_noise_factor, 0.0);
+  CHECK_OPTION_GE(ransac_iterations, 1);
+  CHECK_OPTION_GE(min_alignment_points, 2);
+  CHECK_OPTION_GT(alignment_inlier_threshold, 0.0);
+  CHECK_OPTION_NE(num_threads, 0);
+  CHECK_OPTION_GE(num_threads, -1);
+  return true;
+}
+
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap

@@ -1,0 +1,74 @@
+// Synthetic scenes for the priors' tests: planes seen by a pinhole camera,
+// and a complete dense workspace built from them.
+#pragma once
+
+#include "colmap/mvs/dvp/priors/grid.h"
+#include "colmap/mvs/dvp/priors/region_planes.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+namespace testing {
+
+// A 3D plane n . X = d in the camera frame (n unit, d > 0 in front).
+struct Plane3D {
+  Eigen::Vector3d n;
+  double d;
+};
+
+PinholeIntrinsics PriorTestIntrinsics(int width, int height);
+
+// Inverse depth of the plane at pixel index (x, y) (COLMAP pixel centre
+// x + 0.5).
+double PlaneInverseDepth(const Plane3D& plane,
+                         const PinholeIntrinsics& intrinsics,
+                         double x,
+                         double y);
+
+// Inverse depth of a scene in which pixel (x, y) sees planes[which(x, y)].
+Grid<float> RenderInverseDepth(int width,
+                               int height,
+                               const PinholeIntrinsics& intrinsics,
+                               const std::vector<Plane3D>& planes,
+                               const std::function<int(int, int)>& which);
+
+// Multiplies each value by (1 + N(0, sigma)), deterministically.
+void AddRelativeNoise(Grid<float>* map, double sigma, unsigned seed);
+
+// A fresh empty folder for one test.
+std::string NewTestDir(const std::string& name);
+
+// A room corner: two walls meeting at a vertical crease in the image centre,
+// their normals 80 degrees apart, and no image edge between them.
+struct CornerScene {
+  int width = 120;
+  int height = 80;
+  PinholeIntrinsics intrinsics;
+  std::vector<Plane3D> planes;
+  int crease_x = 60;
+  Grid<float> inverse_depth;  // true, metric
+  Grid<float> gray;           // uniform with mild noise
+};
+CornerScene MakeCornerScene();
+
+// Writes a dense workspace of `num_images` views of the corner scene (all
+// from the same pose): images/view_<k>.png, sparse/ with one PINHOLE camera
+// and `num_points` SfM points per image on the walls, and, if
+// `mono_scale` > 0, mono_depth/view_<k>.npy holding the inverse depth as
+// (w - mono_shift) / mono_scale at half resolution.
+void WriteCornerWorkspace(const std::string& dir,
+                          int num_images,
+                          int num_points,
+                          double mono_scale,
+                          double mono_shift);
+
+}  // namespace testing
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap
