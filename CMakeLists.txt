@@ -86,12 +86,6 @@ endif()
 # as skipped instead of passed.
 function(dvp_add_test name)
   cmake_parse_arguments(ARG "" "" "SRCS;LINK_LIBS" ${ARGN})
-  foreach(_src IN LISTS ARG_SRCS)  # TEMPORARY-GUARD while helpers write files
-    if(NOT EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${_src}")
-      message(WARNING "skipping ${name}: ${_src} not written yet")
-      return()
-    endif()
-  endforeach()
   add_executable(${name} ${ARG_SRCS})
   target_link_libraries(${name} PRIVATE ${ARG_LINK_LIBS} GTest::gtest GTest::gtest_main)
   gtest_discover_tests(${name}

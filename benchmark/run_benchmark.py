@@ -439,7 +439,7 @@ def method_commands(method, colmap, workspace, settings):
     return steps
 
 
-def run_method(method, args, colmap, scene, output, has_gt):
+def run_method(method, args, colmap, scene, output):
     input_type = method.input_type or args.input_type
     workspace = output / method.name
     result = {
@@ -770,7 +770,7 @@ def main(argv=None):
     for method in methods:
         try:
             results.append(run_method(method, args, colmap, args.scene,
-                                      args.output, has_gt))
+                                      args.output))
         except BenchmarkError as error:
             print("run_benchmark.py: %s" % error, file=sys.stderr)
             return 2

@@ -22,13 +22,16 @@ if(DVP_CUDA_ENABLED)
   set_target_properties(colmap_dvp_kernel PROPERTIES
     CUDA_ARCHITECTURES "${DVP_KERNEL_CUDA_ARCHITECTURES}")
   target_compile_options(colmap_dvp_kernel PRIVATE
-    $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr -lineinfo>)
+    $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr -lineinfo --default-stream per-thread>)
 endif()
 
 if(DVP_TESTS_ENABLED)
   dvp_add_test(dvp_kernel_math_test
     SRCS pixel_math_test.cc matching_cost_test.cc epipolar_test.cc anchors_test.cc
          view_selection_test.cc geometry_priors_test.cc
+    LINK_LIBS colmap_dvp_kernel)
+  dvp_add_test(dvp_kernel_work_queue_test
+    SRCS work_queue_test.cc
     LINK_LIBS colmap_dvp_kernel)
   dvp_add_test(dvp_kernel_backend_test
     SRCS backend_test.cc

@@ -224,7 +224,10 @@ class CudaExecutor {
   }
   void Sync(const char* what) {
     Check(cudaGetLastError(), what);
-    Check(cudaDeviceSynchronize(), what);
+    // Each worker thread has its own default stream (--default-stream
+    // per-thread), so two workers on one GPU (gpu_index 0,0) overlap and
+    // only wait for their own work.
+    Check(cudaStreamSynchronize(cudaStreamPerThread), what);
   }
 
   int width_ = 0, height_ = 0;

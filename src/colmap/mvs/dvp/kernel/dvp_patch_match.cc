@@ -14,6 +14,7 @@
 #include "colmap/mvs/dvp/kernel/backend.h"
 #include "colmap/mvs/dvp/kernel/image_pyramid.h"
 #include "colmap/mvs/dvp/kernel/problem_config.h"
+#include "colmap/mvs/dvp/kernel/work_queue.h"
 #include "colmap/mvs/mat.h"
 #include "colmap/mvs/model.h"
 #include "colmap/sensor/bitmap.h"
@@ -404,14 +405,8 @@ DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
         depth_snapshot[idx] = done_depth_at_scale[idx];
       }
     }
-    std::atomic<size_t> next{0};
-    std::vector<std::string> errors(backends.size());
-    auto worker = [&](size_t w) {
-      try {
-        while (true) {
-          const size_t i = next++;
-          if (i >= problems.size()) break;
-          if (done[i]) continue;
+    RunOnWorkers(problems.size(), backends.size(), [&](size_t w, size_t i) {
+          if (done[i]) return;
           const auto t0 = std::chrono::steady_clock::now();
           const StereoProblem& prob = problems[i];
           const ViewInfo& ref = views[prob.ref_image_idx];
@@ -480,15 +475,6 @@ DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
           st.depth_image.height = rs.gray.height;
           st.depth_image.data.resize(st.planes.size());
           for (size_t k = 0; k < st.planes.size(); ++k) st.depth_image.data[k] = st.planes[k].depth;
-          if (const char* dbg = std::getenv("DVP_DEBUG_DIR")) {  // DEBUG-REMOVE
-            Mat<float> m(rs.gray.width, rs.gray.height, 1);
-            for (int k = 0; k < rs.gray.width * rs.gray.height; ++k) m.Set(k / rs.gray.width, k % rs.gray.width, result.reliable[k]);
-            m.Write(std::string(dbg) + "/" + ref.name + "." + pass_name + ".reliable.bin");
-            for (int k = 0; k < rs.gray.width * rs.gray.height; ++k) m.Set(k / rs.gray.width, k % rs.gray.width, result.num_anchors[k]);
-            m.Write(std::string(dbg) + "/" + ref.name + "." + pass_name + ".nanchors.bin");
-            for (int k = 0; k < rs.gray.width * rs.gray.height; ++k) m.Set(k / rs.gray.width, k % rs.gray.width, result.anchor_planes[k].depth);
-            m.Write(std::string(dbg) + "/" + ref.name + "." + pass_name + ".aplane.bin");
-          }
           size_t num_reliable = 0, num_valid = 0;
           for (uint8_t r : result.reliable) num_reliable += r;
           for (float d : result.filtered_depth) num_valid += d > 0;
@@ -511,18 +497,7 @@ DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
               num_scales - scale, num_scales, pass_name, ref.name.c_str(), rs.gray.width,
               rs.gray.height, static_cast<int>(pp.sources.size()), backends[w]->Name().c_str(),
               secs, 100.0 * num_reliable / n, 100.0 * num_valid / n);
-        }
-      } catch (const std::exception& e) {
-        errors[w] = e.what();
-        next = problems.size();
-      }
-    };
-    std::vector<std::thread> threads;
-    for (size_t w = 0; w < backends.size(); ++w) threads.emplace_back(worker, w);
-    for (auto& t : threads) t.join();
-    for (const auto& e : errors) {
-      if (!e.empty()) throw std::runtime_error(e);
-    }
+    });
   };
 
   for (int scale = num_scales - 1; scale >= 0; --scale) {
