@@ -103,7 +103,11 @@ void WriteWorkspace(const std::string& workspace,
 class EvaluatorTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = (fs::path(::testing::TempDir()) / "dvp_evaluator_test").string();
+    // One folder per test: ctest runs the tests of this file in parallel.
+    root_ = (fs::path(::testing::TempDir()) /
+             (std::string("dvp_evaluator_test_") +
+              ::testing::UnitTest::GetInstance()->current_test_info()->name()))
+                .string();
     fs::remove_all(root_);
     scene_ = JoinPaths(root_, "scene");
     WriteScene(scene_);
