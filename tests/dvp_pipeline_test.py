@@ -18,7 +18,7 @@ import sys
 from pathlib import Path
 
 # Measured on the CPU backend (deterministic for a given build): full method
-# 28.0, anchors off 21.3 (2026-12-13). The floor sits between them.
+# 29.3, anchors off 21.3 (2026-12-13). The floor sits between them.
 F1_FLOOR = 25.0
 MIN_TEXTURELESS_GAIN = 3.0
 

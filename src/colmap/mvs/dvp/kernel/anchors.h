@@ -187,9 +187,13 @@ DVP_HD bool FitAnchorPlaneRobust(const Intrinsics& K, const float* us, const flo
 // Anchor search for an unreliable pixel: in each of 8 sectors around p,
 // walk outwards (radii 2, 4, 8, 16, 32, then +25 px) and take, at the first
 // radius that has any, the reliable pixel of lowest cost among a few jittered
-// tries. With the depth-edge aligned prior, anchors outside p's homogeneous
-// area are then dropped (S'). A pixel on a prior boundary (label -1) belongs
-// to no area, so its anchors are kept unfiltered.
+// tries. With the depth-edge aligned prior only pixels of p's homogeneous
+// area qualify, so S' = {s in S | s in R_p} is searched for directly rather
+// than filtered out of S afterwards: a sector whose nearest reliable pixel
+// lies across a depth edge still gets an anchor from p's own area farther
+// out. (Filtering afterwards, as the paper's wording allows, left most
+// pixels with too few anchors.) A pixel on a prior boundary (label -1)
+// belongs to no area, so its anchors are not restricted.
 DVP_HD void SearchAnchors(const PassContext& ctx, int x, int y) {
   const int idx = PixelIndex(ctx, x, y);
   const KernelParams& p = ctx.params;
@@ -228,6 +232,7 @@ DVP_HD void SearchAnchors(const PassContext& ctx, int x, int y) {
             if (!InImage(ctx, ax, ay) || (ax == x && ay == y)) continue;
             const int a = PixelIndex(ctx, ax, ay);
             if (!ctx.state.reliable[a]) continue;
+            if (filter && LabelAt(ctx, ax, ay) != own_label) continue;  // s in R_p
             if (ctx.state.costs[a] < best_cost) {
               best_cost = ctx.state.costs[a];
               best_x = ax;
@@ -239,7 +244,6 @@ DVP_HD void SearchAnchors(const PassContext& ctx, int x, int y) {
       if (best_x >= 0) break;
     }
     if (best_x < 0) continue;
-    if (filter && LabelAt(ctx, best_x, best_y) != own_label) continue;  // S'
     anchors[2 * num] = static_cast<int16_t>(best_x);
     anchors[2 * num + 1] = static_cast<int16_t>(best_y);
     ctx.state.anchor_masks[kNumAnchors * idx + num] =
