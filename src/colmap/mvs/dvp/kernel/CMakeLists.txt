@@ -13,7 +13,8 @@ else()
 endif()
 add_library(colmap_dvp_kernel STATIC ${_kernel_sources})
 target_include_directories(colmap_dvp_kernel PUBLIC "${PROJECT_SOURCE_DIR}/src")
-target_link_libraries(colmap_dvp_kernel PUBLIC colmap_mvs colmap_sensor colmap_util)
+# The kernel knows the priors only through their file format (prior_io).
+target_link_libraries(colmap_dvp_kernel PUBLIC colmap_mvs colmap_sensor colmap_util colmap_dvp_priors)
 find_package(OpenMP REQUIRED)
 target_link_libraries(colmap_dvp_kernel PRIVATE OpenMP::OpenMP_CXX)
 if(DVP_CUDA_ENABLED)
@@ -33,6 +34,9 @@ if(DVP_TESTS_ENABLED)
   dvp_add_test(dvp_kernel_work_queue_test
     SRCS work_queue_test.cc
     LINK_LIBS colmap_dvp_kernel)
+  dvp_add_test(dvp_patch_match_test
+    SRCS dvp_patch_match_test.cc
+    LINK_LIBS colmap_dvp_kernel colmap_scene)
   dvp_add_test(dvp_kernel_backend_test
     SRCS backend_test.cc
     LINK_LIBS colmap_dvp_kernel)

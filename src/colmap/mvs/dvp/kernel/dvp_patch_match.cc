@@ -15,6 +15,7 @@
 #include "colmap/mvs/dvp/kernel/image_pyramid.h"
 #include "colmap/mvs/dvp/kernel/problem_config.h"
 #include "colmap/mvs/dvp/kernel/work_queue.h"
+#include "colmap/mvs/dvp/priors/prior_io.h"
 #include "colmap/mvs/mat.h"
 #include "colmap/mvs/model.h"
 #include "colmap/sensor/bitmap.h"
@@ -116,11 +117,23 @@ HostImage ReadMapFile(const std::string& path, int expected_depth) {
   return image;
 }
 
-// A prior map must have the image's aspect ratio (it is resampled to the
-// working size); anything else is a map of another image.
-HostImage ReadPriorMap(const std::string& path, int orig_width, int orig_height, int width,
-                       int height) {
-  HostImage map = ReadMapFile(path, 1);
+// A prior map (read through prior_io, the priors' only interface) must have
+// the image's aspect ratio (it is resampled to the working size); anything
+// else is a map of another image.
+HostImage ReadPriorMap(const std::string& path, bool labels, int orig_width, int orig_height,
+                       int width, int height) {
+  HostImage map;
+  if (labels) {
+    const LabelMap label_map = ReadLabelMap(path);
+    map.width = label_map.width;
+    map.height = label_map.height;
+    map.data.assign(label_map.data.begin(), label_map.data.end());
+  } else {
+    Grid<float> depth = ReadFloatMat(path);
+    map.width = depth.width;
+    map.height = depth.height;
+    map.data = std::move(depth.data);
+  }
   const double aspect_map = static_cast<double>(map.width) / map.height;
   const double aspect_img = static_cast<double>(orig_width) / orig_height;
   if (std::abs(aspect_map - aspect_img) > 0.02 * aspect_img) {
@@ -355,7 +368,7 @@ DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
                                  " is missing; run colmap dvp_prior_extractor on this workspace "
                                  "(or --DvpPatchMatchStereo.edge_aligned_anchors 0).");
       }
-      v.labels = ReadPriorMap(path, ow, oh, w, h);
+      v.labels = ReadPriorMap(path, /*labels=*/true, ow, oh, w, h);
     }
     if (is_ref[idx] && options.init_from_prior_depth) {
       const std::string path = JoinPaths(prior_path, v.name + ".depth.bin");
@@ -363,7 +376,7 @@ DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
         throw std::runtime_error("Prior depth map " + path +
                                  " is missing; run colmap dvp_prior_extractor on this workspace.");
       }
-      v.prior_depth = ReadPriorMap(path, ow, oh, w, h);
+      v.prior_depth = ReadPriorMap(path, /*labels=*/false, ow, oh, w, h);
     }
   }
   for (size_t i = 0; i < problems.size(); ++i) {

@@ -1,0 +1,209 @@
+// The controller on a small workspace written here (three views of a
+// textured plane): outputs in COLMAP's format, resume, and clear errors for
+// bad input that name the file.
+#include "colmap/mvs/dvp/kernel/dvp_patch_match.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "colmap/mvs/dvp/kernel/test_scene.h"
+#include "colmap/mvs/mat.h"
+#include "colmap/scene/reconstruction.h"
+#include "colmap/sensor/bitmap.h"
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr int kW = 96, kH = 72;
+
+class DvpPatchMatchTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::path(::testing::TempDir()) /
+            (std::string("dvp_patch_match_test_") +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+    fs::create_directories(root_ / "images");
+    fs::create_directories(root_ / "sparse");
+    fs::create_directories(root_ / "stereo");
+    const Intrinsics K = testing::TestIntrinsics(kW, kH);
+    testing::TexturedPlane plane;  // z = 2 in the first camera's frame
+    Reconstruction rec;
+    Camera camera = Camera::CreateFromModelName(1, "PINHOLE", K.fx, kW, kH);
+    camera.params = {K.fx, K.fy, K.cx, K.cy};
+    rec.AddCamera(camera);
+    const float xs[3] = {0.0f, 0.2f, -0.2f};
+    std::ofstream cfg(root_ / "stereo" / "patch-match.cfg");
+    for (int i = 0; i < 3; ++i) {
+      const Rigid cam = testing::TranslatedCamera(MakeVec3(xs[i], 0, 0));
+      const HostImage img = testing::RenderPlane(plane, K, cam, kW, kH);
+      Bitmap bitmap;
+      bitmap.Allocate(kW, kH, /*as_rgb=*/false);
+      for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) {
+          const uint8_t v = static_cast<uint8_t>(std::lround(255.0f * img.data[y * kW + x]));
+          bitmap.SetPixel(x, y, BitmapColor<uint8_t>(v));
+        }
+      const std::string name = "view" + std::to_string(i) + ".png";
+      ASSERT_TRUE(bitmap.Write((root_ / "images" / name).string()));
+      Image image;
+      image.SetImageId(i + 1);
+      image.SetCameraId(1);
+      image.SetName(name);
+      image.CamFromWorld().translation = Eigen::Vector3d(cam.t.x, cam.t.y, cam.t.z);
+      rec.AddImage(image);
+      rec.RegisterImage(i + 1);
+      cfg << name << "\n__all__\n";
+    }
+    cfg.close();
+    // Sparse points on the plane, seen by all three views: COLMAP's depth
+    // ranges come from them.
+    std::vector<std::vector<Eigen::Vector2d>> points2D(3);
+    std::vector<Eigen::Vector3d> xyz;
+    for (float px : {-0.3f, 0.0f, 0.3f}) {
+      for (float py : {-0.2f, 0.2f}) xyz.emplace_back(px, py, 2.0);
+    }
+    for (int i = 0; i < 3; ++i) {
+      for (const auto& X : xyz) {
+        points2D[i].emplace_back(K.fx * (X.x() - xs[i]) / X.z() + K.cx, K.fy * X.y() / X.z() + K.cy);
+      }
+      rec.Image(i + 1).SetPoints2D(points2D[i]);
+    }
+    for (size_t k = 0; k < xyz.size(); ++k) {
+      Track track;
+      for (int i = 0; i < 3; ++i) track.AddElement(i + 1, k);
+      rec.AddPoint3D(xyz[k], track);
+    }
+    rec.WriteBinary((root_ / "sparse").string());
+    options_.backend = "cpu";
+    options_.num_iterations = 2;
+    options_.num_geom_passes = 1;
+    options_.anchor_max_radius = 30;
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  std::string Map(const std::string& kind, const std::string& name, const char* type) const {
+    return (root_ / "stereo" / kind / (name + "." + type + ".bin")).string();
+  }
+  // Runs and returns the error message ("" on success).
+  std::string RunAndCatch() {
+    try {
+      RunDvpPatchMatch(options_, root_.string());
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+    return "";
+  }
+  void WriteLabels(const std::string& name, int w, int h) {
+    fs::create_directories(root_ / "stereo" / "dvp_priors");
+    Mat<float> labels(w, h, 1);
+    labels.Fill(0.0f);
+    labels.Write((root_ / "stereo" / "dvp_priors" / (name + ".labels.bin")).string());
+  }
+
+  fs::path root_;
+  DvpPatchMatchOptions options_;
+};
+
+TEST_F(DvpPatchMatchTest, WritesColmapMapsThatMatchThePlane) {
+  const DvpRunSummary summary = RunDvpPatchMatch(options_, root_.string());
+  EXPECT_EQ(summary.num_problems, 3);
+  EXPECT_EQ(summary.num_skipped, 0);
+  for (int i = 0; i < 3; ++i) {
+    const std::string name = "view" + std::to_string(i) + ".png";
+    for (const char* type : {"photometric", "geometric"}) {
+      Mat<float> depth, normal;
+      depth.Read(Map("depth_maps", name, type));
+      normal.Read(Map("normal_maps", name, type));
+      ASSERT_EQ(depth.GetWidth(), static_cast<size_t>(kW));
+      ASSERT_EQ(depth.GetHeight(), static_cast<size_t>(kH));
+      ASSERT_EQ(normal.GetDepth(), 3u);
+      int valid = 0, good = 0, facing = 0;
+      for (int y = 8; y < kH - 8; ++y) {
+        for (int x = 8; x < kW - 8; ++x) {
+          const float d = depth.Get(y, x);
+          if (d <= 0) continue;
+          ++valid;
+          good += std::fabs(d - 2.0f) < 0.02f;
+          // Camera-frame normals of the plane z = 2 point at the camera: (0, 0, -1).
+          facing += normal.Get(y, x, 2) < -0.9f;
+        }
+      }
+      EXPECT_GT(valid, 1500) << name << " " << type;
+      EXPECT_GT(good, 0.9 * valid) << name << " " << type;
+      EXPECT_GT(facing, 0.9 * valid) << name << " " << type;
+    }
+  }
+  for (const auto& entry : fs::recursive_directory_iterator(root_)) {
+    EXPECT_NE(entry.path().extension(), ".tmp") << entry.path();
+  }
+}
+
+TEST_F(DvpPatchMatchTest, ResumeSkipsFinishedProblems) {
+  ASSERT_EQ(RunAndCatch(), "");
+  const auto before = fs::last_write_time(Map("depth_maps", "view1.png", "geometric"));
+  const DvpRunSummary again = RunDvpPatchMatch(options_, root_.string());
+  EXPECT_EQ(again.num_skipped, 3);
+  EXPECT_EQ(fs::last_write_time(Map("depth_maps", "view1.png", "geometric")), before);
+  // One missing output: only that problem is recomputed.
+  fs::remove(Map("depth_maps", "view1.png", "geometric"));
+  const DvpRunSummary partial = RunDvpPatchMatch(options_, root_.string());
+  EXPECT_EQ(partial.num_skipped, 2);
+  EXPECT_TRUE(fs::exists(Map("depth_maps", "view1.png", "geometric")));
+}
+
+TEST_F(DvpPatchMatchTest, MissingPriorFileIsNamed) {
+  WriteLabels("view0.png", kW, kH);  // priors exist, but not for view1 and view2
+  const std::string error = RunAndCatch();
+  const bool names_missing_one = error.find("view1.png.labels.bin is missing") != std::string::npos ||
+                                 error.find("view2.png.labels.bin is missing") != std::string::npos;
+  EXPECT_TRUE(names_missing_one) << error;
+  EXPECT_NE(error.find("dvp_prior_extractor"), std::string::npos) << error;
+  EXPECT_FALSE(fs::exists(Map("depth_maps", "view0.png", "geometric")));
+}
+
+TEST_F(DvpPatchMatchTest, PriorOfTheWrongAspectRatioIsNamed) {
+  for (int i = 0; i < 3; ++i) WriteLabels("view" + std::to_string(i) + ".png", kW, kW);
+  const std::string error = RunAndCatch();
+  EXPECT_NE(error.find(".png.labels.bin is 96x96 but its image is 96x72"), std::string::npos)
+      << error;
+}
+
+TEST_F(DvpPatchMatchTest, CorruptPriorIsNamed) {
+  for (int i = 0; i < 3; ++i) WriteLabels("view" + std::to_string(i) + ".png", kW, kH);
+  std::ofstream(root_ / "stereo" / "dvp_priors" / "view2.png.labels.bin") << "96&72&1&garbage";
+  const std::string error = RunAndCatch();
+  EXPECT_NE(error.find("view2.png.labels.bin"), std::string::npos) << error;
+}
+
+TEST_F(DvpPatchMatchTest, MissingImageIsNamed) {
+  fs::remove(root_ / "images" / "view2.png");
+  const std::string error = RunAndCatch();
+  EXPECT_NE(error.find("view2.png"), std::string::npos) << error;
+  EXPECT_NE(error.find("missing"), std::string::npos) << error;
+}
+
+TEST_F(DvpPatchMatchTest, UnknownImageInConfigIsNamed) {
+  std::ofstream(root_ / "stereo" / "patch-match.cfg") << "view0.png\nview1.png, nope.png\n";
+  const std::string error = RunAndCatch();
+  EXPECT_NE(error.find("patch-match.cfg:2"), std::string::npos) << error;
+  EXPECT_NE(error.find("nope.png"), std::string::npos) << error;
+}
+
+TEST_F(DvpPatchMatchTest, InvalidOptionsAreRejectedWithTheirName) {
+  options_.lambda = 1.5;
+  EXPECT_NE(RunAndCatch().find("DvpPatchMatchStereo.lambda"), std::string::npos);
+  options_.lambda = 0.25;
+  options_.backend = "gpu";
+  EXPECT_NE(RunAndCatch().find("DvpPatchMatchStereo.backend"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap
