@@ -91,7 +91,7 @@ TEST(CpuBackend, SameSeedSameResultDifferentSeedDifferentStart) {
 TEST(CudaBackend, AgreesWithTheCpuBackend) {
   if (NumCudaDevices() == 0) {
     GTEST_SKIP() << "no CUDA device on this machine (the CUDA backend runs on GPU nodes: "
-                    "see README, 'GPU tests from a bundle')";
+                    "see README, 'Deploying to GPU nodes')";
   }
   Scene scene;
   const PassResult cpu = CreateCpuBackend(-1)->RunPass(scene.problem);
