@@ -97,24 +97,20 @@ HostImage ReadGrayImage(const std::string& path, int width, int height) {
   return image;
 }
 
-HostImage ReadMapFile(const std::string& path, int expected_depth) {
-  Mat<float> mat;
+// A finished problem's depth map (resume), read as strictly as the priors.
+HostImage ReadFinishedDepthMap(const std::string& path) {
   try {
-    mat.Read(path);
+    Grid<float> depth = ReadFloatMat(path);
+    HostImage image;
+    image.width = depth.width;
+    image.height = depth.height;
+    image.data = std::move(depth.data);
+    return image;
   } catch (const std::exception& e) {
-    throw std::runtime_error("Cannot read " + path + " (" + e.what() +
-                             "); delete it and run the command that writes it again.");
+    throw std::runtime_error(std::string(e.what()) +
+                             " Delete it to recompute this problem, or pass "
+                             "--DvpPatchMatchStereo.overwrite 1.");
   }
-  if (mat.GetDepth() != static_cast<size_t>(expected_depth) || mat.GetWidth() == 0 ||
-      mat.GetHeight() == 0) {
-    throw std::runtime_error(path + " has " + std::to_string(mat.GetDepth()) +
-                             " channels; expected " + std::to_string(expected_depth) + ".");
-  }
-  HostImage image;
-  image.width = static_cast<int>(mat.GetWidth());
-  image.height = static_cast<int>(mat.GetHeight());
-  image.data = mat.GetData();
-  return image;
 }
 
 // A prior map (read through prior_io, the priors' only interface) must have
@@ -382,7 +378,7 @@ DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
   for (size_t i = 0; i < problems.size(); ++i) {
     if (!done[i]) continue;
     const int r = problems[i].ref_image_idx;
-    views[r].done_depth = ReadMapFile(out_path(depth_dir, r, suffix), 1);
+    views[r].done_depth = ReadFinishedDepthMap(out_path(depth_dir, r, suffix));
   }
   LOG(INFO) << "dvp_patch_match_stereo: " << problems.size() << " problems ("
             << summary.num_skipped << " already done), " << num_scales << " scale(s), backend "

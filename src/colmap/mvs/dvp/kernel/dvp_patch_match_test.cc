@@ -157,6 +157,15 @@ TEST_F(DvpPatchMatchTest, ResumeSkipsFinishedProblems) {
   EXPECT_TRUE(fs::exists(Map("depth_maps", "view1.png", "geometric")));
 }
 
+TEST_F(DvpPatchMatchTest, CorruptFinishedOutputIsNamedOnResume) {
+  ASSERT_EQ(RunAndCatch(), "");
+  fs::remove(Map("depth_maps", "view0.png", "geometric"));  // view0 is to be recomputed
+  std::ofstream(Map("depth_maps", "view2.png", "geometric")) << "96&72&1&short";
+  const std::string error = RunAndCatch();
+  EXPECT_NE(error.find("view2.png.geometric.bin"), std::string::npos) << error;
+  EXPECT_NE(error.find("overwrite"), std::string::npos) << error;
+}
+
 TEST_F(DvpPatchMatchTest, MissingPriorFileIsNamed) {
   WriteLabels("view0.png", kW, kH);  // priors exist, but not for view1 and view2
   const std::string error = RunAndCatch();
