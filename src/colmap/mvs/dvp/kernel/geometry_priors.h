@@ -91,32 +91,41 @@ struct DepthIntervals {
 // mu-th largest d^rr); mu is capped by the number of visible views. This
 // reading serves the paper's stated intent (its Q2 answer); its equation's
 // min/max over "1 <= j <= mu" leaves the view order undefined.
-DVP_HD bool EpipolarDepthIntervals(const PassContext& ctx, float u, float v, float depth,
-                                   uint32_t mask, float alpha, float beta, int mu,
-                                   DepthIntervals* out) {
-  float ll[kMaxSourceViews], lr[kMaxSourceViews], rl[kMaxSourceViews], rr[kMaxSourceViews];
+// End point `which` (0: d^ll, 1: d^lr, 2: d^rl, 3: d^rr) of every visible
+// view into values[]; a view counts only when all four of its depths exist.
+DVP_HD int IntervalEnds(const PassContext& ctx, float u, float v, float depth, uint32_t mask,
+                        float alpha, float beta, int which, float* values) {
   int n = 0;
   for (int j = 0; j < ctx.num_views; ++j) {
     if (!((mask >> j) & 1u)) continue;
     const SourceView& view = ctx.views[j];
     const EpipolarRay e = MakeEpipolarRay(ctx.K, view.K, view.src_from_ref, u, v);
-    const float d_ll = EpipolarShiftDepth(e, depth, -(alpha + beta));
-    const float d_lr = EpipolarShiftDepth(e, depth, -alpha);
-    const float d_rl = EpipolarShiftDepth(e, depth, alpha);
-    const float d_rr = EpipolarShiftDepth(e, depth, alpha + beta);
-    if (d_ll <= 0 || d_lr <= 0 || d_rl <= 0 || d_rr <= 0) continue;
-    ll[n] = d_ll;
-    lr[n] = d_lr;
-    rl[n] = d_rl;
-    rr[n] = d_rr;
-    ++n;
+    const float d[4] = {EpipolarShiftDepth(e, depth, -(alpha + beta)),
+                        EpipolarShiftDepth(e, depth, -alpha), EpipolarShiftDepth(e, depth, alpha),
+                        EpipolarShiftDepth(e, depth, alpha + beta)};
+    if (d[0] <= 0 || d[1] <= 0 || d[2] <= 0 || d[3] <= 0) continue;
+    values[n++] = d[which];
   }
+  return n;
+}
+
+// One array is reused for the four end points (four passes over the views,
+// not four arrays): this runs inside the update kernel, whose stack frame
+// the GPU reserves for every resident thread.
+DVP_HD bool EpipolarDepthIntervals(const PassContext& ctx, float u, float v, float depth,
+                                   uint32_t mask, float alpha, float beta, int mu,
+                                   DepthIntervals* out) {
+  float values[kMaxSourceViews];
+  const int n = IntervalEnds(ctx, u, v, depth, mask, alpha, beta, 0, values);
   if (n == 0) return false;
   const int m = mu < n ? mu : n;
-  out->left_min = KthSmallest(ll, n, m);
-  out->left_max = KthSmallest(lr, n, n - m + 1);   // m-th largest
-  out->right_min = KthSmallest(rl, n, m);
-  out->right_max = KthSmallest(rr, n, n - m + 1);  // m-th largest
+  out->left_min = KthSmallest(values, n, m);
+  IntervalEnds(ctx, u, v, depth, mask, alpha, beta, 1, values);
+  out->left_max = KthSmallest(values, n, n - m + 1);   // m-th largest
+  IntervalEnds(ctx, u, v, depth, mask, alpha, beta, 2, values);
+  out->right_min = KthSmallest(values, n, m);
+  IntervalEnds(ctx, u, v, depth, mask, alpha, beta, 3, values);
+  out->right_max = KthSmallest(values, n, n - m + 1);  // m-th largest
   return out->left_min < out->left_max && out->left_max < depth && depth < out->right_min &&
          out->right_min < out->right_max;
 }

@@ -2,9 +2,15 @@
 // (as in COLMAP), over a patch of the reference image warped into a source
 // image by the plane-induced homography.
 //
-// The reference side of a patch (its samples and weights) does not depend on
-// the hypothesis or the view, so it is gathered once per pixel update into a
-// RefPatch and reused for every hypothesis and every source view.
+// The reference side of a patch (its mean, variance and weight sum) does not
+// depend on the hypothesis or the view, so it is computed once per pixel
+// update into a RefPatch and reused for every hypothesis and source view.
+// The samples themselves are not stored: PatchCost re-reads them from the
+// reference image and recomputes their bilateral weights. A GPU reserves a
+// kernel's whole stack frame for every thread it could hold resident, and
+// nine stored 36-sample patches per pixel made up 2.9 KB of a 5 KB frame
+// (1.4 GB reserved on an H100); the re-reads hit the cache that the
+// neighbouring threads' patches share.
 #pragma once
 
 #include "colmap/mvs/dvp/kernel/pixel_math.h"
@@ -13,62 +19,62 @@ namespace colmap {
 namespace mvs {
 namespace dvp {
 
-// Largest number of samples of one patch: an 11x11 window sampled every
-// other row and column has 6x6 = 36 samples at most (step 2, radius 5).
+// Largest number of samples of one patch (n1 x n1 <= this).
 constexpr int kMaxPatchSamples = 36;
 constexpr float kMaxCost = 2.0f;
 // Below this weighted variance a patch carries no texture: its NCC is noise.
 constexpr float kMinVariance = 1e-5f;
 
 struct RefPatch {
-  int n1 = 0;    // samples per row (and per column)
-  int step = 1;  // pixels between samples
-  float cx = 0, cy = 0;  // patch centre (pixel coordinates)
-  // Samples row-major over the n1 x n1 grid; weight 0 marks samples that fall
-  // outside the reference image.
-  float value[kMaxPatchSamples];
-  float weight[kMaxPatchSamples];
+  ImageView ref;  // the image the samples are read from
+  int n1 = 0;     // samples per row (and per column)
+  int step = 1;   // pixels between samples
+  int x = 0, y = 0;  // patch centre (integer pixel)
+  float centre = 0;  // intensity at the centre, for the colour weight
+  float inv_2sc2 = 0, inv_2ss2 = 0;
   float sum_w = 0;
   float mean = 0;
   float var = 0;
   bool valid = false;  // false: textureless or outside the image
 };
 
-// Gathers the reference samples of the patch centred at integer pixel (x, y).
+// Bilateral weight of the reference sample at offset (ox, oy) with
+// intensity r; 0 outside the reference image. Gather and cost both call it,
+// so the weights PatchCost recomputes are exactly the ones summed here.
+DVP_HD float RefSample(const RefPatch& patch, int ox, int oy, float* r) {
+  const int px = patch.x + ox, py = patch.y + oy;
+  if (px < 0 || py < 0 || px >= patch.ref.width || py >= patch.ref.height) return 0.0f;
+  *r = At(patch.ref, px, py);
+  const float dc = *r - patch.centre;
+  return expf(-dc * dc * patch.inv_2sc2 - static_cast<float>(ox * ox + oy * oy) * patch.inv_2ss2);
+}
+
+// Prepares the patch centred at integer pixel (x, y).
 DVP_HD void GatherRefPatch(const ImageView& ref, int x, int y, int radius, int step,
                            float sigma_color, float sigma_spatial, RefPatch* patch) {
   const int k_max = radius / step;
+  patch->ref = ref;
   patch->n1 = 2 * k_max + 1;
   patch->step = step;
-  patch->cx = static_cast<float>(x);
-  patch->cy = static_cast<float>(y);
+  patch->x = x;
+  patch->y = y;
   patch->valid = false;
   if (x < 0 || y < 0 || x >= ref.width || y >= ref.height ||
       patch->n1 * patch->n1 > kMaxPatchSamples) {
     return;
   }
-  const float centre = At(ref, x, y);
-  const float inv_2sc2 = 1.0f / (2.0f * sigma_color * sigma_color);
-  const float inv_2ss2 = 1.0f / (2.0f * sigma_spatial * sigma_spatial);
+  patch->centre = At(ref, x, y);
+  patch->inv_2sc2 = 1.0f / (2.0f * sigma_color * sigma_color);
+  patch->inv_2ss2 = 1.0f / (2.0f * sigma_spatial * sigma_spatial);
   float sw = 0, swr = 0, swrr = 0;
   int num = 0;
   for (int iy = 0; iy < patch->n1; ++iy) {
     const int oy = (iy - k_max) * step;
     for (int ix = 0; ix < patch->n1; ++ix) {
       const int ox = (ix - k_max) * step;
-      const int k = iy * patch->n1 + ix;
-      const int px = x + ox;
-      const int py = y + oy;
-      if (px < 0 || py < 0 || px >= ref.width || py >= ref.height) {
-        patch->value[k] = 0;
-        patch->weight[k] = 0;
-        continue;
-      }
-      const float r = At(ref, px, py);
-      const float dc = r - centre;
-      const float w = expf(-dc * dc * inv_2sc2 - static_cast<float>(ox * ox + oy * oy) * inv_2ss2);
-      patch->value[k] = r;
-      patch->weight[k] = w;
+      float r = 0;
+      const float w = RefSample(*patch, ox, oy, &r);
+      if (w <= 0) continue;
       sw += w;
       swr += w * r;
       swrr += w * r * r;
@@ -89,19 +95,21 @@ DVP_HD float PatchCost(const RefPatch& patch, const ImageView& src, const Homogr
   const int k_max = patch.n1 / 2;
   float sws = 0, swss = 0, swrs = 0;
   for (int iy = 0; iy < patch.n1; ++iy) {
-    const float v = patch.cy + static_cast<float>((iy - k_max) * patch.step);
+    const int oy = (iy - k_max) * patch.step;
+    const float v = static_cast<float>(patch.y + oy);
     for (int ix = 0; ix < patch.n1; ++ix) {
-      const int k = iy * patch.n1 + ix;
-      const float w = patch.weight[k];
+      const int ox = (ix - k_max) * patch.step;
+      float r = 0;
+      const float w = RefSample(patch, ox, oy, &r);
       if (w <= 0) continue;
-      const float u = patch.cx + static_cast<float>((ix - k_max) * patch.step);
+      const float u = static_cast<float>(patch.x + ox);
       float su, sv, s;
       if (!ApplyHomography(H, u, v, &su, &sv) || !SampleBilinear(src, su, sv, &s)) {
         return kMaxCost;
       }
       sws += w * s;
       swss += w * s * s;
-      swrs += w * patch.value[k] * s;
+      swrs += w * r * s;
     }
   }
   const float inv_sw = 1.0f / patch.sum_w;

@@ -96,6 +96,19 @@ DVP_HD void ViewCosts(const PassContext& ctx, const PatchSet& ps, const Plane& p
   for (int j = 0; j < ctx.num_views; ++j) costs[j] = ViewCost(ctx, ps, j, plane, u, v);
 }
 
+// The weighted mean cost of a plane over the views (AggregateCost without
+// the per-view array; views of weight 0 are not evaluated at all).
+DVP_HD float WeightedCost(const PassContext& ctx, const PatchSet& ps, const Plane& plane, float u,
+                          float v, const float* weights) {
+  float sum = 0, sum_w = 0;
+  for (int j = 0; j < ctx.num_views; ++j) {
+    if (!(weights[j] > 0)) continue;
+    sum += weights[j] * ViewCost(ctx, ps, j, plane, u, v);
+    sum_w += weights[j];
+  }
+  return sum_w > 0 ? sum / sum_w : kMaxCost;
+}
+
 DVP_HD float RandomDepth(const KernelParams& p, Rng* rng) {
   // Uniform in inverse depth: uniform steps along the epipolar line.
   const float inv_min = 1.0f / p.depth_max, inv_max = 1.0f / p.depth_min;
@@ -247,7 +260,9 @@ DVP_HD void UpdatePixel(const PassContext& ctx, int x, int y) {
   }
 
   CostMatrix costs;
-  for (int h = 0; h < num_hyps; ++h) ViewCosts(ctx, ps, hyps[h], u, v, costs.c[h]);
+  for (int h = 0; h < num_hyps; ++h) {
+    for (int j = 0; j < ctx.num_views; ++j) costs.Set(h, j, ViewCost(ctx, ps, j, hyps[h], u, v));
+  }
 
   float weights[kMaxSourceViews];
   uint32_t mask;
@@ -257,9 +272,9 @@ DVP_HD void UpdatePixel(const PassContext& ctx, int x, int y) {
   if (p.visibility_restoration) RestoreVisibility(ctx, x, y, hyps[0].depth, weights, &mask);
 
   int best = 0;
-  float best_cost = AggregateCost(costs.c[0], weights, ctx.num_views);
+  float best_cost = AggregateCost(costs, 0, weights, ctx.num_views);
   for (int h = 1; h < num_hyps; ++h) {
-    const float cost = AggregateCost(costs.c[h], weights, ctx.num_views);
+    const float cost = AggregateCost(costs, h, weights, ctx.num_views);
     if (cost < best_cost) {
       best_cost = cost;
       best = h;
@@ -300,10 +315,8 @@ DVP_HD void UpdatePixel(const PassContext& ctx, int x, int y) {
   refined[3].depth = pert_depth;  refined[3].n = plane.n;
   refined[4].depth = plane.depth; refined[4].n = pert_normal;
   refined[5].depth = pert_depth;  refined[5].n = pert_normal;
-  float view_costs[kMaxSourceViews];
   for (int h = 0; h < 6; ++h) {
-    ViewCosts(ctx, ps, refined[h], u, v, view_costs);
-    const float cost = AggregateCost(view_costs, weights, ctx.num_views);
+    const float cost = WeightedCost(ctx, ps, refined[h], u, v, weights);
     if (cost < best_cost) {
       best_cost = cost;
       plane = refined[h];

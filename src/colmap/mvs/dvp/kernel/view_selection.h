@@ -16,8 +16,20 @@ namespace dvp {
 // Costs of up to this many hypotheses are kept for one pixel update.
 constexpr int kMaxHypotheses = 1 + kNumPropagationCandidates + 1;
 
+// Per-view costs of every hypothesis, in fixed point: 16 bits per entry
+// halve the largest array of the update kernel's stack frame (see
+// matching_cost.h for why the frame size is GPU memory). Costs lie in
+// [0, kMaxCost] plus the geometric term; the step of 1/8192 is far below
+// any cost difference view selection or the hypothesis choice acts on.
 struct CostMatrix {
-  float c[kMaxHypotheses][kMaxSourceViews];
+  static constexpr float kScale = 8192.0f;
+  uint16_t q[kMaxHypotheses][kMaxSourceViews];
+
+  DVP_HD void Set(int h, int j, float cost) {
+    const float s = cost * kScale + 0.5f;
+    q[h][j] = s <= 0.0f ? 0 : (s >= 65535.0f ? 65535 : static_cast<uint16_t>(s));
+  }
+  DVP_HD float Get(int h, int j) const { return static_cast<float>(q[h][j]) / kScale; }
 };
 
 DVP_HD float GoodCostThreshold(const KernelParams& p) {
@@ -39,7 +51,7 @@ DVP_HD void SelectViews(const CostMatrix& costs, int first, int last, int num_vi
     int num_good = 0, num_bad = 0;
     float sum_good = 0;
     for (int h = first; h < last; ++h) {
-      const float c = costs.c[h][j];
+      const float c = costs.Get(h, j);
       if (c < good) {
         ++num_good;
         sum_good += expf(-c * c / 0.18f);
@@ -65,8 +77,8 @@ DVP_HD void SelectViews(const CostMatrix& costs, int first, int last, int num_vi
   float best_cost = 1e30f;
   for (int j = 0; j < num_views; ++j) {
     for (int h = first < last ? first : 0; h < (first < last ? last : 1); ++h) {
-      if (costs.c[h][j] < best_cost) {
-        best_cost = costs.c[h][j];
+      if (costs.Get(h, j) < best_cost) {
+        best_cost = costs.Get(h, j);
         best_view = j;
       }
     }
@@ -75,11 +87,11 @@ DVP_HD void SelectViews(const CostMatrix& costs, int first, int last, int num_vi
   *mask = 1u << best_view;
 }
 
-// Weighted mean of one hypothesis' per-view costs.
-DVP_HD float AggregateCost(const float* view_costs, const float* weights, int num_views) {
+// Weighted mean of hypothesis h's per-view costs.
+DVP_HD float AggregateCost(const CostMatrix& costs, int h, const float* weights, int num_views) {
   float sum = 0, sum_w = 0;
   for (int j = 0; j < num_views; ++j) {
-    sum += weights[j] * view_costs[j];
+    sum += weights[j] * costs.Get(h, j);
     sum_w += weights[j];
   }
   return sum_w > 0 ? sum / sum_w : kMaxCost;

@@ -11,9 +11,9 @@ TEST(SelectViews, WeighsGoodViewsAndDropsOccludedOnes) {
   CostMatrix costs;
   // View 0 matches well, view 1 is mediocre, view 2 is occluded (bad costs).
   for (int h = 0; h < 9; ++h) {
-    costs.c[h][0] = 0.1f + 0.01f * h;
-    costs.c[h][1] = 0.9f;
-    costs.c[h][2] = 1.5f;
+    costs.Set(h, 0, 0.1f + 0.01f * h);
+    costs.Set(h, 1, 0.9f);
+    costs.Set(h, 2, 1.5f);
   }
   KernelParams p;
   float w[kMaxSourceViews];
@@ -24,14 +24,14 @@ TEST(SelectViews, WeighsGoodViewsAndDropsOccludedOnes) {
   EXPECT_EQ(w[2], 0.0f);
   EXPECT_EQ(mask, 0b011u);
   // The aggregated cost follows the good view.
-  EXPECT_LT(AggregateCost(costs.c[1], w, 3), 0.5f);
+  EXPECT_LT(AggregateCost(costs, 1, w, 3), 0.5f);
 }
 
 TEST(SelectViews, FallsBackToTheBestViewWhenNoneQualifies) {
   CostMatrix costs;
   for (int h = 0; h < 9; ++h) {
-    costs.c[h][0] = 1.6f;
-    costs.c[h][1] = 1.3f;
+    costs.Set(h, 0, 1.6f);
+    costs.Set(h, 1, 1.3f);
   }
   KernelParams p;
   float w[kMaxSourceViews];
@@ -40,6 +40,23 @@ TEST(SelectViews, FallsBackToTheBestViewWhenNoneQualifies) {
   EXPECT_EQ(mask, 0b10u);
   EXPECT_EQ(w[0], 0.0f);
   EXPECT_GT(w[1], 0.0f);
+}
+
+TEST(CostMatrix, StoresCostsToWithinHalfAStepAndSaturates) {
+  CostMatrix costs;
+  const float step = 1.0f / CostMatrix::kScale;
+  for (float c : {0.0f, 0.123456f, 0.8f, 1.999f, 2.6f}) {
+    costs.Set(0, 0, c);
+    EXPECT_NEAR(costs.Get(0, 0), c, 0.5f * step + 1e-7f) << c;
+  }
+  costs.Set(0, 1, -1.0f);
+  EXPECT_EQ(costs.Get(0, 1), 0.0f);
+  costs.Set(0, 2, 1e6f);
+  EXPECT_NEAR(costs.Get(0, 2), 65535.0f * step, 1e-6f);
+  // Two costs one step apart stay ordered.
+  costs.Set(1, 0, 0.5f);
+  costs.Set(1, 1, 0.5f + step);
+  EXPECT_LT(costs.Get(1, 0), costs.Get(1, 1));
 }
 
 }  // namespace
