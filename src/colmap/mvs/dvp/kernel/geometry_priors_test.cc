@@ -177,6 +177,46 @@ TEST(ViewCost, DropsAnchorsInvisibleInTheView) {
   EXPECT_LT(ViewCost(ctx, ps, 0, truth, 48, 36), 0.1f);
 }
 
+// An anchor that the plane warps out of a source image stays out of that
+// view's mean, with or without the per-view anchor sets.
+TEST(ViewCost, IgnoresAnchorsWarpedOutOfTheSourceImage) {
+  testing::TexturedPlane plane;
+  const int w = 96, h = 72;
+  const Intrinsics K = testing::TestIntrinsics(w, h);
+  const HostImage ref = testing::RenderPlane(plane, K, Rigid(), w, h);
+  SourceView view;
+  view.K = K;
+  // The source sees the plane shifted by about 25 px: the patch at x = 8
+  // lands left of the image, the one at x = 48 inside it.
+  view.src_from_ref = testing::TranslatedCamera(MakeVec3(0.6f, 0, 0));
+  view.ref_from_src = testing::TranslatedCamera(MakeVec3(-0.6f, 0, 0));
+  const HostImage src = testing::RenderPlane(plane, K, view.src_from_ref, w, h);
+  view.image = ImageView{src.data.data(), w, h};
+  PassContext ctx;
+  ctx.ref = ImageView{ref.data.data(), w, h};
+  ctx.K = K;
+  ctx.views = &view;
+  ctx.num_views = 1;
+  Plane truth;
+  truth.depth = 2.0f;
+  const Homography H =
+      PlaneHomography(K, K, view.src_from_ref, truth.n, PlaneOffset(K, truth, 60, 36));
+  PatchSet ps;
+  ps.deformable = true;
+  GatherRefPatch(ctx.ref, 60, 36, 5, 5, 0.2f, 5.0f, &ps.centre);
+  GatherRefPatch(ctx.ref, 70, 36, 5, 2, 0.2f, 5.0f, &ps.anchors[0]);
+  GatherRefPatch(ctx.ref, 8, 36, 5, 2, 0.2f, 5.0f, &ps.anchors[1]);
+  ASSERT_TRUE(PatchInsideSource(ps.anchors[0], view.image, H));
+  ASSERT_FALSE(PatchInsideSource(ps.anchors[1], view.image, H));
+  ASSERT_EQ(PatchCost(ps.anchors[1], view.image, H), kMaxCost);
+  ps.anchor_masks[0] = ps.anchor_masks[1] = ~0u;  // as with S'' switched off
+  ps.num_anchors = 1;
+  const float inside_only = ViewCost(ctx, ps, 0, truth, 60, 36);
+  ps.num_anchors = 2;
+  EXPECT_FLOAT_EQ(ViewCost(ctx, ps, 0, truth, 60, 36), inside_only);
+  EXPECT_LT(inside_only, 0.1f);
+}
+
 }  // namespace
 }  // namespace dvp
 }  // namespace mvs

@@ -88,6 +88,25 @@ DVP_HD void GatherRefPatch(const ImageView& ref, int x, int y, int radius, int s
   patch->valid = patch->var > kMinVariance;
 }
 
+// Whether every sample of the patch, warped by H, lands inside the source
+// image. The patch's samples span a square; a homography that keeps its
+// corners in front of the camera maps it to a convex quadrilateral, so the
+// four corners decide it.
+DVP_HD bool PatchInsideSource(const RefPatch& patch, const ImageView& src, const Homography& H) {
+  const int r = (patch.n1 / 2) * patch.step;
+  for (int c = 0; c < 4; ++c) {
+    const float u = static_cast<float>(patch.x + ((c & 1) ? r : -r));
+    const float v = static_cast<float>(patch.y + ((c & 2) ? r : -r));
+    float su, sv;
+    if (!ApplyHomography(H, u, v, &su, &sv) || !(su >= 0.0f && sv >= 0.0f &&
+                                                su <= src.width - 1.0f &&
+                                                sv <= src.height - 1.0f)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 // 1 - NCC of the reference patch against the source image, warped by H.
 // Returns kMaxCost when the patch has no texture or leaves the source image.
 DVP_HD float PatchCost(const RefPatch& patch, const ImageView& src, const Homography& H) {

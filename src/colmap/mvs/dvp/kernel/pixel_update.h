@@ -61,6 +61,11 @@ DVP_HD void GatherPatchSet(const PassContext& ctx, int x, int y, PatchSet* ps) {
 // deformable m = lambda m(p, B_p) + (1 - lambda) mean_s m(s, B_s), every
 // patch warped by p's plane, over the anchors visible in view j (S''_ij;
 // with none visible, the centre patch alone); plus the geometric term.
+// An anchor whose patch the plane warps out of the source image is left out
+// of the mean in every mode: it says nothing about the match (the paper
+// does not say what such an anchor costs). Counting it at the maximal cost
+// instead, anchors up to 160 px away pushed most deformable pixels of a
+// 1280x800 view over the filter threshold once S''_ij was switched off.
 DVP_HD float ViewCost(const PassContext& ctx, const PatchSet& ps, int j, const Plane& plane,
                       float u, float v) {
   const KernelParams& p = ctx.params;
@@ -75,6 +80,7 @@ DVP_HD float ViewCost(const PassContext& ctx, const PatchSet& ps, int j, const P
       int num = 0;
       for (int a = 0; a < ps.num_anchors; ++a) {
         if (!((ps.anchor_masks[a] >> j) & 1u)) continue;
+        if (!PatchInsideSource(ps.anchors[a], view.image, H)) continue;
         sum += PatchCost(ps.anchors[a], view.image, H);
         ++num;
       }
