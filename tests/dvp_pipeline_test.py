@@ -17,9 +17,10 @@ import subprocess
 import sys
 from pathlib import Path
 
-# Measured on the CPU backend (deterministic for a given build): full method
-# 29.3, anchors off 21.3 (2026-12-13). The floor sits between them.
-F1_FLOOR = 25.0
+# Measured on the CPU backend (the kernel is deterministic for a given build;
+# stock fusion varies by a few tenths): full method 35.5, anchors off 21.9
+# (2026-12-13). The floor sits between them.
+F1_FLOOR = 28.0
 MIN_TEXTURELESS_GAIN = 3.0
 
 

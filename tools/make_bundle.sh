@@ -50,17 +50,19 @@ done
 cat > "$root/run" <<'LAUNCHER'
 #!/usr/bin/env bash
 # Runs a bundled program with the bundled libraries:
-#   run colmap <command> ...     run <benchmark tool> ...     run ctest
+#   run colmap <command> ...     run <benchmark tool> ...
+#   run ctest [gtest flags]      (e.g. --gtest_filter='*Cuda*')
 # (bin/<tool> does the same for one tool.)
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 export LD_LIBRARY_PATH="$here/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 export PATH="$here/libexec:$PATH"
 if [ "${1:-}" = ctest ]; then
   # Every bundled test binary; GPU tests run here when a GPU is present.
+  shift
   status=0
   for t in "$here/tests/"*; do
     echo "== $(basename "$t")"
-    "$t" --gtest_brief=1 || status=1
+    "$t" --gtest_brief=1 "$@" || status=1
   done
   exit $status
 fi

@@ -3,11 +3,13 @@
 // bad input that name the file.
 #include "colmap/mvs/dvp/kernel/dvp_patch_match.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
 
+#include "colmap/mvs/dvp/kernel/backend.h"
 #include "colmap/mvs/dvp/kernel/test_scene.h"
 #include "colmap/mvs/mat.h"
 #include "colmap/scene/reconstruction.h"
@@ -211,6 +213,48 @@ TEST_F(DvpPatchMatchTest, InvalidOptionsAreRejectedWithTheirName) {
   options_.backend = "gpu";
   EXPECT_NE(RunAndCatch().find("DvpPatchMatchStereo.backend"), std::string::npos);
 }
+
+// Several CUDA workers (the multi-GPU path) write the maps one worker
+// writes: the random streams are per pixel and pass, never per worker.
+// "0,0" runs two workers on one GPU; "0,1" needs a second GPU.
+class DvpMultiWorkerTest : public DvpPatchMatchTest,
+                           public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(DvpMultiWorkerTest, WritesTheMapsOfOneWorker) {
+  const std::string spec = GetParam();
+  const int needed = spec == "0,1" ? 2 : 1;
+  if (NumCudaDevices() < needed) {
+    GTEST_SKIP() << "gpu_index " << spec << " needs " << needed
+                 << " CUDA device(s); this machine has " << NumCudaDevices();
+  }
+  options_.backend = "cuda";
+  options_.gpu_index = "0";
+  ASSERT_EQ(RunAndCatch(), "");
+  std::vector<Mat<float>> one(3);
+  for (int i = 0; i < 3; ++i) one[i].Read(Map("depth_maps", "view" + std::to_string(i) + ".png", "geometric"));
+  options_.gpu_index = spec;
+  options_.overwrite = true;
+  const DvpRunSummary summary = RunDvpPatchMatch(options_, root_.string());
+  EXPECT_EQ(std::count(summary.backend.begin(), summary.backend.end(), ','), 1) << summary.backend;
+  for (int i = 0; i < 3; ++i) {
+    Mat<float> two;
+    two.Read(Map("depth_maps", "view" + std::to_string(i) + ".png", "geometric"));
+    int both = 0, agree = 0;
+    for (int y = 0; y < kH; ++y) {
+      for (int x = 0; x < kW; ++x) {
+        const float a = one[i].Get(y, x), b = two.Get(y, x);
+        if (a <= 0 || b <= 0) continue;
+        ++both;
+        agree += std::fabs(a - b) <= 0.01f * a;
+      }
+    }
+    EXPECT_GT(both, 1500) << "view" << i;
+    EXPECT_GE(agree, 0.99 * both) << "view" << i;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(GpuIndex, DvpMultiWorkerTest, ::testing::Values("0,0", "0,1"),
+                         [](const auto& info) { return std::string(info.param[2] == '0' ? "TwoWorkersOneGpu" : "TwoGpus"); });
 
 }  // namespace
 }  // namespace dvp
