@@ -39,6 +39,7 @@ KINDS = ("stock", "dvp")
 PRIOR_PREFIX = "--DvpPriors."
 NAME_PATTERN = re.compile(r"^[A-Za-z0-9_.-]+$")
 WORKSPACE_MARKER = ".dvp_benchmark_workspace"
+RESULT_FILE = "result.json"
 INPUT_TYPES = ("geometric", "photometric")
 FALSE_WORDS = ("0", "false", "False", "FALSE", "no", "off")
 # Tolerances (metres) of the table; the evaluator reports more.
@@ -743,10 +744,39 @@ def parse_args(argv):
                         help="dvp_evaluate threads (default: all)")
     parser.add_argument("--dry_run", action="store_true",
                         help="print the commands, run nothing")
+    parser.add_argument("--resume", action="store_true",
+                        help="reuse each method's finished result (its "
+                        "workspace's result.json, same definition and "
+                        "scene) instead of running it again")
     args = parser.parse_args(argv)
     args.scene = args.scene.resolve()
     args.output = args.output.resolve()
     return args
+
+
+def method_definition(method, args):
+    """What a finished result must match to be reused by --resume."""
+    return {"scene": str(args.scene), "kind": method.kind,
+            "prior_flags": method.prior_flags,
+            "kernel_flags": method.kernel_flags,
+            "run_priors": method.run_priors,
+            "input_type": method.input_type or args.input_type,
+            "max_image_size": args.max_image_size,
+            "gpu_index": args.gpu_index}
+
+
+def finished_result(method, args):
+    """The method's earlier result when it finished with the same definition."""
+    path = args.output / method.name / RESULT_FILE
+    try:
+        result = json.loads(path.read_text())
+    except (OSError, ValueError):
+        return None
+    if result.get("status") != "ok" or result.get("evaluation") is None:
+        return None
+    if result.get("definition") != method_definition(method, args):
+        return None
+    return result
 
 
 def main(argv=None):
@@ -768,12 +798,24 @@ def main(argv=None):
 
     results = []
     for method in methods:
+        previous = finished_result(method, args) if args.resume else None
+        if previous is not None:
+            print("== %s: reusing %s (--resume)" % (
+                method.name, args.output / method.name / RESULT_FILE), flush=True)
+            results.append(previous)
+            continue
         try:
-            results.append(run_method(method, args, colmap, args.scene,
-                                      args.output))
+            result = run_method(method, args, colmap, args.scene, args.output)
         except BenchmarkError as error:
             print("run_benchmark.py: %s" % error, file=sys.stderr)
             return 2
+        result["definition"] = method_definition(method, args)
+        if not args.dry_run and (args.output / method.name).is_dir():
+            # Written as soon as the method ends, so that a run cut short
+            # keeps its finished methods (--resume picks them up).
+            write_atomically(args.output / method.name / RESULT_FILE,
+                             json.dumps(result, indent=2) + "\n")
+        results.append(result)
     sheets = compose_previews(args, args.scene, args.output, results, has_gt)
     header, rows = table_rows(results, has_gt)
     table = markdown_table(header, rows)

@@ -287,6 +287,33 @@ class WholeRunTest(unittest.TestCase):
         code, _, err = self.run_main("--method", "f=stock")
         self.assertEqual(code, 0, err)
 
+    def test_resume_reuses_finished_methods_only(self):
+        code, _, err = self.run_main("--method", "a=stock",
+                                     "--method", "f=stock --PatchMatchStereo.fail 1")
+        self.assertEqual(code, 1)
+        self.assertTrue((self.output / "a" / "result.json").is_file())
+        calls = self.colmap.parent / "calls.txt"
+        calls.unlink()
+        # a finished: reused. f failed: run again. b is new: run.
+        code, out, err = self.run_main("--resume", "--method", "a=stock",
+                                       "--method", "f=stock",
+                                       "--method", "b=stock")
+        self.assertEqual(code, 0, err)
+        self.assertIn("== a: reusing", out)
+        ran = calls.read_text()
+        self.assertNotIn("/out/a ", ran)
+        self.assertIn("/out/f ", ran)
+        self.assertIn("/out/b ", ran)
+        report = json.loads((self.output / "results.json").read_text())
+        self.assertEqual([m["name"] for m in report["methods"]], ["a", "f", "b"])
+        self.assertEqual(report["methods"][0]["fused_points"], 42)
+        # A changed definition is not reused.
+        calls.unlink()
+        code, out, _ = self.run_main("--resume", "--method",
+                                     "a=stock --PatchMatchStereo.window_radius 3")
+        self.assertNotIn("reusing", out)
+        self.assertIn("/out/a ", calls.read_text())
+
     def test_refuses_foreign_folder(self):
         (self.output / "s").mkdir(parents=True)
         code, _, err = self.run_main("--method", "s=stock")
