@@ -484,8 +484,14 @@ DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
           st.depth_image.height = rs.gray.height;
           st.depth_image.data.resize(st.planes.size());
           for (size_t k = 0; k < st.planes.size(); ++k) st.depth_image.data[k] = st.planes[k].depth;
-          size_t num_reliable = 0, num_valid = 0;
+          // Deformable: unreliable pixels with enough anchors for the
+          // deformable cost; it shows how far the prior's areas let the
+          // anchor search reach.
+          size_t num_reliable = 0, num_valid = 0, num_deformable = 0;
           for (uint8_t r : result.reliable) num_reliable += r;
+          for (size_t k = 0; k < result.num_anchors.size(); ++k) {
+            num_deformable += !result.reliable[k] && result.num_anchors[k] >= params.min_anchors;
+          }
           for (float d : result.filtered_depth) num_valid += d > 0;
           if (scale == 0) {
             const bool final_pass = std::string(pass_name) == (options.geom_consistency ? "geometric-final" : "photometric");
@@ -502,10 +508,10 @@ DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
           const double n = static_cast<double>(st.planes.size());
           LOG(INFO) << StringPrintf(
               "[scale %d/%d, %s] %s (%dx%d, %d sources) on %s: %.2f s, %.0f%% reliable, "
-              "%.0f%% kept",
+              "%.0f%% deformable, %.0f%% kept",
               num_scales - scale, num_scales, pass_name, ref.name.c_str(), rs.gray.width,
               rs.gray.height, static_cast<int>(pp.sources.size()), backends[w]->Name().c_str(),
-              secs, 100.0 * num_reliable / n, 100.0 * num_valid / n);
+              secs, 100.0 * num_reliable / n, 100.0 * num_deformable / n, 100.0 * num_valid / n);
     });
   };
 
