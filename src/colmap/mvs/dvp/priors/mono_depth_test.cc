@@ -1,6 +1,7 @@
 #include "colmap/mvs/dvp/priors/mono_depth.h"
 
 #include "colmap/mvs/dvp/priors/prior_io.h"
+#include "colmap/mvs/dvp/priors/expect_throw_naming.h"
 #include "colmap/mvs/dvp/priors/test_scenes.h"
 
 #include <cmath>
@@ -19,16 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-template <typename F>
-void ExpectThrowNaming(F&& f, const std::string& needle) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception; expected one naming " << needle;
-  } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find(needle), std::string::npos)
-        << error.what();
-  }
-}
+using testing::ExpectThrowNaming;
 
 Grid<float> Ramp(int width, int height) {
   Grid<float> map(width, height);

@@ -1,5 +1,6 @@
 #include "colmap/mvs/dvp/priors/prior_io.h"
 
+#include "colmap/mvs/dvp/priors/expect_throw_naming.h"
 #include "colmap/mvs/dvp/priors/test_scenes.h"
 
 #include <filesystem>
@@ -14,17 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Expects `f` to throw std::invalid_argument mentioning `needle`.
-template <typename F>
-void ExpectThrowNaming(F&& f, const std::string& needle) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception; expected one naming " << needle;
-  } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find(needle), std::string::npos)
-        << error.what();
-  }
-}
+using testing::ExpectThrowNaming;
 
 void WriteRaw(const std::string& path, const std::string& bytes) {
   std::ofstream file(path, std::ios::binary);
