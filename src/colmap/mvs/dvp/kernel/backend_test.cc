@@ -88,6 +88,28 @@ TEST(CpuBackend, SameSeedSameResultDifferentSeedDifferentStart) {
   EXPECT_LT(same_ac, static_cast<int>(a.planes.size()) / 2);
 }
 
+// Every step writes only its own pixel (Update only one checkerboard colour)
+// and draws from a per-pixel random stream, so the thread count must not
+// change a single bit. A step that read a pixel written in the same step
+// would make the result depend on the thread interleaving.
+TEST(CpuBackend, ResultDoesNotDependOnTheThreadCount) {
+  Scene scene;
+  const PassResult one = CreateCpuBackend(1)->RunPass(scene.problem);
+  const PassResult four = CreateCpuBackend(4)->RunPass(scene.problem);
+  ASSERT_EQ(one.planes.size(), four.planes.size());
+  int differ = 0, with_anchors = 0;
+  for (size_t i = 0; i < one.planes.size(); ++i) {
+    differ += one.planes[i].depth != four.planes[i].depth ||
+              one.planes[i].n.x != four.planes[i].n.x || one.costs[i] != four.costs[i] ||
+              one.filtered_depth[i] != four.filtered_depth[i] ||
+              one.num_anchors[i] != four.num_anchors[i];
+    with_anchors += one.num_anchors[i] > 0;
+  }
+  EXPECT_EQ(differ, 0);
+  // The anchor steps ran, so they are covered too.
+  EXPECT_GT(with_anchors, 0);
+}
+
 TEST(CudaBackend, AgreesWithTheCpuBackend) {
   if (NumCudaDevices() == 0) {
     GTEST_SKIP() << "no CUDA device on this machine (the CUDA backend runs on GPU nodes: "
