@@ -206,10 +206,35 @@ struct ProblemState {
 
 }  // namespace
 
+std::vector<std::unique_ptr<Backend>> CreateBackends(const DvpPatchMatchOptions& options) {
+  const int num_devices = NumCudaDevices();
+  std::vector<std::unique_ptr<Backend>> backends;
+  if (options.backend == "cpu" || (options.backend == "auto" && num_devices == 0)) {
+    if (options.backend == "auto") {
+      LOG(INFO) << "No CUDA device: running the CPU backend (slow; a GPU is much faster).";
+    }
+    backends.push_back(CreateCpuBackend(options.num_threads));
+  } else {
+    for (int g : ParseGpuIndices(options.gpu_index, num_devices)) {
+      backends.push_back(CreateCudaBackend(g));
+    }
+  }
+  return backends;
+}
+
 DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
                                const std::string& workspace_path,
                                const std::string& workspace_format,
-                               const std::string& config_path_in) {
+                               const std::string& config_path) {
+  return RunDvpPatchMatch(options, workspace_path, workspace_format, config_path,
+                          [&options] { return CreateBackends(options); });
+}
+
+DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
+                               const std::string& workspace_path,
+                               const std::string& workspace_format,
+                               const std::string& config_path_in,
+                               const BackendFactory& make_backends) {
   const auto t_start = std::chrono::steady_clock::now();
   options.Check();
   std::string format = workspace_format;
@@ -288,19 +313,10 @@ DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
     return summary;
   }
 
-  // Backends.
-  const int num_devices = NumCudaDevices();
-  std::vector<std::unique_ptr<Backend>> backends;
-  if (options.backend == "cpu" || (options.backend == "auto" && num_devices == 0)) {
-    if (options.backend == "auto") {
-      LOG(INFO) << "No CUDA device: running the CPU backend (slow; a GPU is much faster).";
-    }
-    backends.push_back(CreateCpuBackend(options.num_threads));
-  } else {
-    for (int g : ParseGpuIndices(options.gpu_index, num_devices)) {
-      backends.push_back(CreateCudaBackend(g));
-    }
-  }
+  // Backends: created only once there is work, so that a finished
+  // workspace resumes without touching a GPU.
+  const std::vector<std::unique_ptr<Backend>> backends = make_backends();
+  THROW_CHECK(!backends.empty());
   for (const auto& b : backends) summary.backend += (summary.backend.empty() ? "" : ",") + b->Name();
 
   // Images and priors of every image involved.

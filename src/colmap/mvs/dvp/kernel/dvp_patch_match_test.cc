@@ -4,8 +4,12 @@
 #include "colmap/mvs/dvp/kernel/dvp_patch_match.h"
 
 #include <algorithm>
+#include <chrono>
+#include <condition_variable>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <mutex>
 
 #include <gtest/gtest.h>
 
@@ -212,6 +216,101 @@ TEST_F(DvpPatchMatchTest, InvalidOptionsAreRejectedWithTheirName) {
   options_.lambda = 0.25;
   options_.backend = "gpu";
   EXPECT_NE(RunAndCatch().find("DvpPatchMatchStereo.backend"), std::string::npos);
+}
+
+// Which worker ran which pass, over all workers of a run.
+struct PassLog {
+  std::mutex mutex;
+  std::condition_variable started;
+  int num_started = 0;
+  std::vector<std::pair<int, const HostImage*>> calls;  // (worker, reference image)
+};
+
+// A CPU backend standing in for one GPU. Its first pass waits (a few
+// seconds at most) until every worker has started one, so that each worker
+// provably gets work and two passes really run at the same time.
+class RecordingBackend : public Backend {
+ public:
+  RecordingBackend(int worker, int num_workers, PassLog* log)
+      : worker_(worker), num_workers_(num_workers), log_(log), cpu_(CreateCpuBackend(1)) {}
+  std::string Name() const override { return "cpu" + std::to_string(worker_); }
+  PassResult RunPass(const PassProblem& problem) override {
+    {
+      std::unique_lock<std::mutex> lock(log_->mutex);
+      log_->calls.emplace_back(worker_, problem.ref_image);
+      if (first_) {
+        first_ = false;
+        ++log_->num_started;
+        log_->started.notify_all();
+        log_->started.wait_for(lock, std::chrono::seconds(5),
+                               [&] { return log_->num_started >= num_workers_; });
+      }
+    }
+    return cpu_->RunPass(problem);
+  }
+
+ private:
+  int worker_, num_workers_;
+  PassLog* log_;
+  std::unique_ptr<Backend> cpu_;
+  bool first_ = true;
+};
+
+BackendFactory RecordingWorkers(int n, PassLog* log) {
+  return [n, log] {
+    std::vector<std::unique_ptr<Backend>> workers;
+    for (int w = 0; w < n; ++w) workers.push_back(std::make_unique<RecordingBackend>(w, n, log));
+    return workers;
+  };
+}
+
+// Passes per reference image, sorted: the same for any number of workers
+// when every problem of every pass runs exactly once.
+std::vector<int> PassesPerImage(const PassLog& log) {
+  std::map<const HostImage*, int> count;
+  for (const auto& call : log.calls) ++count[call.second];
+  std::vector<int> counts;
+  for (const auto& c : count) counts.push_back(c.second);
+  std::sort(counts.begin(), counts.end());
+  return counts;
+}
+
+// The multi-GPU scheduling on CPU backends, so that it runs in CI: two
+// workers share out the problems, each problem of each pass runs once, and
+// the maps are byte for byte those of one worker.
+TEST_F(DvpPatchMatchTest, TwoWorkersRunEachProblemOnceAndWriteTheMapsOfOne) {
+  PassLog one_log;
+  RunDvpPatchMatch(options_, root_.string(), "COLMAP", "", RecordingWorkers(1, &one_log));
+  auto read_all = [&] {
+    std::vector<std::string> bytes;
+    for (const char* kind : {"depth_maps", "normal_maps"}) {
+      for (const char* type : {"photometric", "geometric"}) {
+        for (int i = 0; i < 3; ++i) {
+          std::ifstream in(Map(kind, "view" + std::to_string(i) + ".png", type), std::ios::binary);
+          bytes.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+          EXPECT_GT(bytes.back().size(), 1000u) << kind << " " << type << " view" << i;
+        }
+      }
+    }
+    return bytes;
+  };
+  const std::vector<std::string> one = read_all();
+
+  PassLog two_log;
+  options_.overwrite = true;
+  const DvpRunSummary summary =
+      RunDvpPatchMatch(options_, root_.string(), "COLMAP", "", RecordingWorkers(2, &two_log));
+  EXPECT_EQ(summary.backend, "cpu0,cpu1");
+  int per_worker[2] = {0, 0};
+  for (const auto& call : two_log.calls) ++per_worker[call.first];
+  EXPECT_GT(per_worker[0], 0);
+  EXPECT_GT(per_worker[1], 0);
+  // 3 images, a photometric and a geometric pass each.
+  EXPECT_EQ(PassesPerImage(one_log), std::vector<int>(3, 2));
+  EXPECT_EQ(PassesPerImage(two_log), PassesPerImage(one_log));
+  const std::vector<std::string> two = read_all();
+  ASSERT_EQ(one.size(), two.size());
+  for (size_t k = 0; k < one.size(); ++k) EXPECT_TRUE(one[k] == two[k]) << "map " << k;
 }
 
 // Several CUDA workers (the multi-GPU path) write the maps one worker
