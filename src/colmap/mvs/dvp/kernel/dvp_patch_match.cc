@@ -500,13 +500,12 @@ DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
           st.depth_image.height = rs.gray.height;
           st.depth_image.data.resize(st.planes.size());
           for (size_t k = 0; k < st.planes.size(); ++k) st.depth_image.data[k] = st.planes[k].depth;
-          // Deformable: unreliable pixels with enough anchors for the
-          // deformable cost; it shows how far the prior's areas let the
+          // The deformable share shows how far the prior's areas let the
           // anchor search reach.
           size_t num_reliable = 0, num_valid = 0, num_deformable = 0;
           for (uint8_t r : result.reliable) num_reliable += r;
           for (size_t k = 0; k < result.num_anchors.size(); ++k) {
-            num_deformable += !result.reliable[k] && result.num_anchors[k] >= params.min_anchors;
+            num_deformable += IsDeformable(params, result.reliable[k], result.num_anchors[k]);
           }
           for (float d : result.filtered_depth) num_valid += d > 0;
           if (scale == 0) {

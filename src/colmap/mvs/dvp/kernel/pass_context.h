@@ -126,6 +126,12 @@ struct PassContext {
 
 DVP_HD int PixelIndex(const PassContext& ctx, int x, int y) { return y * ctx.ref.width + x; }
 
+// Whether a pixel takes the deformable cost: unreliable, with enough
+// anchors. The kernel decides by it and the progress line counts by it.
+DVP_HD bool IsDeformable(const KernelParams& p, bool reliable, int num_anchors) {
+  return p.use_anchors && !reliable && num_anchors >= p.min_anchors;
+}
+
 DVP_HD bool InImage(const PassContext& ctx, int x, int y) {
   return x >= 0 && y >= 0 && x < ctx.ref.width && y < ctx.ref.height;
 }

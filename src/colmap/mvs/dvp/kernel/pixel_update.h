@@ -29,7 +29,7 @@ DVP_HD void GatherPatchSet(const PassContext& ctx, int x, int y, PatchSet* ps) {
   const KernelParams& p = ctx.params;
   const int idx = PixelIndex(ctx, x, y);
   const int num_anchors = p.use_anchors ? ctx.state.num_anchors[idx] : 0;
-  ps->deformable = p.use_anchors && !ctx.state.reliable[idx] && num_anchors >= p.min_anchors;
+  ps->deformable = IsDeformable(p, ctx.state.reliable[idx], num_anchors);
   if (!ps->deformable) {
     ps->num_anchors = 0;
     GatherRefPatch(ctx.ref, x, y, p.patch_radius, p.patch_step, p.sigma_color, p.sigma_spatial,
