@@ -214,6 +214,9 @@ TEST_F(DvpPatchMatchTest, InvalidOptionsAreRejectedWithTheirName) {
   options_.lambda = 1.5;
   EXPECT_NE(RunAndCatch().find("DvpPatchMatchStereo.lambda"), std::string::npos);
   options_.lambda = 0.25;
+  options_.anchor_outside_source = 3;
+  EXPECT_NE(RunAndCatch().find("DvpPatchMatchStereo.anchor_outside_source"), std::string::npos);
+  options_.anchor_outside_source = 0;
   options_.backend = "gpu";
   EXPECT_NE(RunAndCatch().find("DvpPatchMatchStereo.backend"), std::string::npos);
 }

@@ -177,9 +177,9 @@ TEST(ViewCost, DropsAnchorsInvisibleInTheView) {
   EXPECT_LT(ViewCost(ctx, ps, 0, truth, 48, 36), 0.1f);
 }
 
-// An anchor that the plane warps out of a source image stays out of that
-// view's mean, with or without the per-view anchor sets.
-TEST(ViewCost, IgnoresAnchorsWarpedOutOfTheSourceImage) {
+// The three readings of an anchor that the plane warps out of a source
+// image, with the per-view anchor sets off (every anchor in every view).
+TEST(ViewCost, AnchorWarpedOutOfTheSourceImage) {
   testing::TexturedPlane plane;
   const int w = 96, h = 72;
   const Intrinsics K = testing::TestIntrinsics(w, h);
@@ -213,8 +213,39 @@ TEST(ViewCost, IgnoresAnchorsWarpedOutOfTheSourceImage) {
   ps.num_anchors = 1;
   const float inside_only = ViewCost(ctx, ps, 0, truth, 60, 36);
   ps.num_anchors = 2;
+  ctx.params.anchor_outside_source = kAnchorOutsideSkipPerPlane;
   EXPECT_FLOAT_EQ(ViewCost(ctx, ps, 0, truth, 60, 36), inside_only);
   EXPECT_LT(inside_only, 0.1f);
+
+  // APD's reading (the default): the anchor outside costs the maximum.
+  ctx.params.anchor_outside_source = kAnchorOutsideMaxCost;
+  ASSERT_EQ(KernelParams().anchor_outside_source, kAnchorOutsideMaxCost);
+  const float lambda = ctx.params.lambda;
+  EXPECT_GT(ViewCost(ctx, ps, 0, truth, 60, 36),
+            inside_only + (1.0f - lambda) * 0.5f * kMaxCost - 0.15f);
+
+  // Decided by the current plane: with the true plane current, anchor 1
+  // leaves the view's mask, and any other hypothesis is then scored on
+  // anchor 0 alone, even one that would keep anchor 1 inside.
+  ctx.params.anchor_outside_source = kAnchorOutsideSkipByCurrent;
+  PatchSet by_current = ps;
+  DropAnchorsOutsideSources(ctx, 60, 36, truth, &by_current);
+  EXPECT_EQ(by_current.anchor_masks[0] & 1u, 1u);
+  EXPECT_EQ(by_current.anchor_masks[1] & 1u, 0u);
+  EXPECT_FLOAT_EQ(ViewCost(ctx, by_current, 0, truth, 60, 36), inside_only);
+  Plane far = truth;
+  far.depth = 50.0f;  // parallax of about 1 px: both anchors inside
+  const Homography H_far =
+      PlaneHomography(K, K, view.src_from_ref, far.n, PlaneOffset(K, far, 60, 36));
+  ASSERT_TRUE(PatchInsideSource(ps.anchors[1], view.image, H_far));
+  PatchSet one_anchor = ps;
+  one_anchor.num_anchors = 1;
+  EXPECT_FLOAT_EQ(ViewCost(ctx, by_current, 0, far, 60, 36),
+                  ViewCost(ctx, one_anchor, 0, far, 60, 36));
+  // With the far plane current, both anchors stay in the view.
+  PatchSet by_far = ps;
+  DropAnchorsOutsideSources(ctx, 60, 36, far, &by_far);
+  EXPECT_EQ(by_far.anchor_masks[1] & 1u, 1u);
 }
 
 }  // namespace

@@ -49,6 +49,18 @@ struct PixelState {
   const float* labels = nullptr;
 };
 
+// Policies for an anchor whose patch leaves a source image. The default is
+// APD's: on the H100 `medium` benchmark (1280x800, 10 views) it scored
+// 58.90 F1 against 52.30-53.26 (three seeds) for skipping per plane; at
+// 480 px on 6 views skipping scored higher (61.99 against 59.78), so the
+// others stay selectable (README, "Where the paper is ambiguous").
+enum AnchorOutsideSource : int {
+  kAnchorOutsideMaxCost = 0,        // it costs kMaxCost, as any patch outside (APD)
+  kAnchorOutsideSkipPerPlane = 1,   // left out of the mean for that hypothesis
+  kAnchorOutsideSkipByCurrent = 2,  // left out of the view for all hypotheses of
+                                    // the update, decided by the current plane
+};
+
 struct KernelParams {
   uint32_t seed = 0;
   int pass_index = 0;  // distinct per pass, for the random streams
@@ -72,6 +84,9 @@ struct KernelParams {
   float lambda = 0.25f;
   int min_anchors = 4;
   int anchor_max_radius = 160;
+  // What an anchor patch costs in a view where the plane warps it out of
+  // the source image (the paper does not say): see AnchorOutsideSource.
+  int anchor_outside_source = 0;
   int anchor_tries = 4;
 
   // Reliability (APD-style cost-curve test).

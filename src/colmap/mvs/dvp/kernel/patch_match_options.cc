@@ -63,6 +63,7 @@ void DvpPatchMatchOptions::Check() const {
   CheckRange("sigma_spatial", sigma_spatial, 1e-3, 100.0);
   CheckRange("lambda", lambda, 0.0, 1.0);
   CheckRange("min_anchors", min_anchors, 1, kNumAnchors);
+  CheckRange("anchor_outside_source", anchor_outside_source, 0, 2);
   CheckRange("reliable_max_cost", reliable_max_cost, 0.0, 2.0);
   CheckRange("reliable_margin", reliable_margin, 0.0, 2.0);
   CheckRange("depth_perturbation", depth_perturbation, 0.0, 1.0);
@@ -92,6 +93,7 @@ KernelParams DvpPatchMatchOptions::ToKernelParams() const {
   p.anchor_patch_step = anchor_patch_step;
   p.lambda = static_cast<float>(lambda);
   p.min_anchors = min_anchors;
+  p.anchor_outside_source = anchor_outside_source;
   p.reliable_max_cost = static_cast<float>(reliable_max_cost);
   p.reliable_margin = static_cast<float>(reliable_margin);
   p.num_iterations = num_iterations;

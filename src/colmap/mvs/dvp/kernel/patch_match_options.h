@@ -45,6 +45,10 @@ struct DvpPatchMatchOptions {
   int anchor_patch_step = 2;         // paper: anchor B_s sampled every 2 px
   double lambda = 0.25;
   int min_anchors = 4;
+  // An anchor patch the plane warps out of a source image: 0 costs the
+  // maximum (APD), 1 is left out for that plane, 2 is left out of the view
+  // when the pixel's current plane warps it out (see pass_context.h).
+  int anchor_outside_source = 0;
   int anchor_max_radius = -1;        // px at the current scale; -1: half the long side
   double reliable_max_cost = 0.5;
   double reliable_margin = 0.1;

@@ -25,7 +25,24 @@ struct PatchSet {
   bool deformable = false;
 };
 
-DVP_HD void GatherPatchSet(const PassContext& ctx, int x, int y, PatchSet* ps) {
+// With kAnchorOutsideSkipByCurrent, an anchor that `current` warps out of
+// source j leaves view j's mask, so that every hypothesis of this update is
+// scored on the same anchors.
+DVP_HD void DropAnchorsOutsideSources(const PassContext& ctx, int x, int y, const Plane& current,
+                                      PatchSet* ps) {
+  const float c = PlaneOffset(ctx.K, current, static_cast<float>(x), static_cast<float>(y));
+  if (!(c > 0)) return;
+  for (int j = 0; j < ctx.num_views; ++j) {
+    const SourceView& view = ctx.views[j];
+    const Homography H = PlaneHomography(ctx.K, view.K, view.src_from_ref, current.n, c);
+    for (int a = 0; a < ps->num_anchors; ++a) {
+      if (!PatchInsideSource(ps->anchors[a], view.image, H)) ps->anchor_masks[a] &= ~(1u << j);
+    }
+  }
+}
+
+DVP_HD void GatherPatchSet(const PassContext& ctx, int x, int y, const Plane& current,
+                           PatchSet* ps) {
   const KernelParams& p = ctx.params;
   const int idx = PixelIndex(ctx, x, y);
   const int num_anchors = p.use_anchors ? ctx.state.num_anchors[idx] : 0;
@@ -54,6 +71,10 @@ DVP_HD void GatherPatchSet(const PassContext& ctx, int x, int y, PatchSet* ps) {
     ps->deformable = false;
     GatherRefPatch(ctx.ref, x, y, p.patch_radius, p.patch_step, p.sigma_color, p.sigma_spatial,
                    &ps->centre);
+    return;
+  }
+  if (p.anchor_outside_source == kAnchorOutsideSkipByCurrent) {
+    DropAnchorsOutsideSources(ctx, x, y, current, ps);
   }
 }
 
@@ -61,11 +82,10 @@ DVP_HD void GatherPatchSet(const PassContext& ctx, int x, int y, PatchSet* ps) {
 // deformable m = lambda m(p, B_p) + (1 - lambda) mean_s m(s, B_s), every
 // patch warped by p's plane, over the anchors visible in view j (S''_ij;
 // with none visible, the centre patch alone); plus the geometric term.
-// An anchor whose patch the plane warps out of the source image is left out
-// of the mean in every mode: it says nothing about the match (the paper
-// does not say what such an anchor costs). Counting it at the maximal cost
-// instead, anchors up to 160 px away pushed most deformable pixels of a
-// 1280x800 view over the filter threshold once S''_ij was switched off.
+// An anchor whose patch the plane warps out of the source image costs the
+// maximum (as any patch that leaves the image, APD's choice), or, by
+// anchor_outside_source, is left out of the mean for that plane or for
+// every plane of the update (DropAnchorsOutsideSources).
 DVP_HD float ViewCost(const PassContext& ctx, const PatchSet& ps, int j, const Plane& plane,
                       float u, float v) {
   const KernelParams& p = ctx.params;
@@ -80,7 +100,10 @@ DVP_HD float ViewCost(const PassContext& ctx, const PatchSet& ps, int j, const P
       int num = 0;
       for (int a = 0; a < ps.num_anchors; ++a) {
         if (!((ps.anchor_masks[a] >> j) & 1u)) continue;
-        if (!PatchInsideSource(ps.anchors[a], view.image, H)) continue;
+        if (p.anchor_outside_source == kAnchorOutsideSkipPerPlane &&
+            !PatchInsideSource(ps.anchors[a], view.image, H)) {
+          continue;
+        }
         sum += PatchCost(ps.anchors[a], view.image, H);
         ++num;
       }
@@ -224,7 +247,7 @@ DVP_HD void InitPixel(const PassContext& ctx, int x, int y, bool random_init) {
     }
   }
   PatchSet ps;
-  GatherPatchSet(ctx, x, y, &ps);
+  GatherPatchSet(ctx, x, y, plane, &ps);
   float costs[kMaxSourceViews];
   ViewCosts(ctx, ps, plane, u, v, costs);
   // Mean of the k lowest costs, k = ceil(N / 2), by repeated selection.
@@ -253,7 +276,7 @@ DVP_HD void UpdatePixel(const PassContext& ctx, int x, int y) {
   Rng rng = PixelRng(ctx, x, y, RngStream::kUpdate);
 
   PatchSet ps;
-  GatherPatchSet(ctx, x, y, &ps);
+  GatherPatchSet(ctx, x, y, ctx.state.planes[idx], &ps);
 
   Plane hyps[kMaxHypotheses];
   int num_hyps = 0;

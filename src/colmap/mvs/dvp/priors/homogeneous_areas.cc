@@ -311,6 +311,8 @@ int DilateRegions(const Grid<float>& inverse_depth,
     set->regions[u].pixels.clear();
     set->regions[v].pixels.clear();
     const int w = AddRegion(std::move(pixels), inverse_depth, fit, set);
+    VLOG(2) << "dilation: merged (sim " << sim << ") into " << set->regions[w].pixels.size()
+            << " px (r " << set->regions[w].plane.inlier_ratio << ")";
     neighbours.emplace_back();
     meeting.erase(MakePair(u, v));
     std::set<int> others;
