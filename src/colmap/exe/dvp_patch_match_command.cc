@@ -47,7 +47,8 @@ int RunDvpPatchMatchStereo(int argc, char** argv) {
   options.AddDefaultOption(p + "lambda", &o.lambda);
   options.AddDefaultOption(p + "min_anchors", &o.min_anchors);
   options.AddDefaultOption(p + "anchor_outside_source", &o.anchor_outside_source,
-                           "Anchor patch warped out of a source: 0 max cost, 1 skip per plane, 2 skip by current plane");
+                           "Anchor patch warped out of a source image: 0 max cost (APD), "
+                           "1 skip per plane, 2 skip by the current plane");
   options.AddDefaultOption(p + "anchor_max_radius", &o.anchor_max_radius);
   options.AddDefaultOption(p + "reliable_max_cost", &o.reliable_max_cost);
   options.AddDefaultOption(p + "reliable_margin", &o.reliable_margin);

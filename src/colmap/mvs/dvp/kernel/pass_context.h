@@ -50,10 +50,9 @@ struct PixelState {
 };
 
 // Policies for an anchor whose patch leaves a source image. The default is
-// APD's: on the H100 `medium` benchmark (1280x800, 10 views) it scored
-// 58.90 F1 against 52.30-53.26 (three seeds) for skipping per plane; at
-// 480 px on 6 views skipping scored higher (61.99 against 59.78), so the
-// others stay selectable (README, "Where the paper is ambiguous").
+// APD's, which scored clearly higher on the full-size GPU benchmark;
+// skipping scored higher at 480 px, so the others stay selectable (numbers
+// in the README, "Where the paper is ambiguous" and the ablation tables).
 enum AnchorOutsideSource : int {
   kAnchorOutsideMaxCost = 0,        // it costs kMaxCost, as any patch outside (APD)
   kAnchorOutsideSkipPerPlane = 1,   // left out of the mean for that hypothesis
