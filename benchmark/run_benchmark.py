@@ -413,7 +413,7 @@ def passthrough_flags(colmap, command, user_flags, settings):
     return flags
 
 
-def method_commands(method, colmap, workspace, settings):
+def method_commands(method, colmap, workspace, settings, has_mono=True):
     """[(step, command)] for the patch-match part of a method."""
     base = ["--workspace_path", workspace]
     steps = []
@@ -427,16 +427,22 @@ def method_commands(method, colmap, workspace, settings):
                                      method.kernel_flags, settings)
         steps.append(("kernel", command + method.kernel_flags))
         return steps
+    kernel = [colmap.path, "dvp_patch_match_stereo"] + base + [
+        "--workspace_format", "COLMAP"] + passthrough_flags(
+            colmap, "dvp_patch_match_stereo", method.kernel_flags, settings)
+    bootstrap = method.run_priors and not has_mono
+    if bootstrap:
+        # No monocular depth (real photographs): the prior's coarse depth
+        # comes from a first, photometric-only DVP run without priors.
+        steps.append(("bootstrap", kernel + [
+            "--DvpPatchMatchStereo.geom_consistency", "0"]))
     if method.run_priors:
         steps.append(("priors", [colmap.path, "dvp_prior_extractor"] + base +
                       passthrough_flags(colmap, "dvp_prior_extractor",
                                         method.prior_flags, settings) +
                       method.prior_flags))
-    steps.append(("kernel", [colmap.path, "dvp_patch_match_stereo"] + base +
-                  ["--workspace_format", "COLMAP"] +
-                  passthrough_flags(colmap, "dvp_patch_match_stereo",
-                                    method.kernel_flags, settings) +
-                  method.kernel_flags))
+    overwrite = ["--DvpPatchMatchStereo.overwrite", "1"] if bootstrap else []
+    steps.append(("kernel", kernel + overwrite + method.kernel_flags))
     return steps
 
 
@@ -450,6 +456,7 @@ def run_method(method, args, colmap, scene, output):
         "run_priors": method.run_priors, "input_type": input_type,
         "workspace": str(workspace), "status": "ok", "message": "",
         "priors_seconds": None, "kernel_seconds": None,
+        "bootstrap_seconds": None,
         "fusion_seconds": None, "peak_gpu_mib": None,
         "priors_peak_gpu_mib": None, "fused_points": None,
         "evaluation": None, "commands": [],
@@ -475,7 +482,9 @@ def run_method(method, args, colmap, scene, output):
     logs = workspace / "logs"
     settings = [("max_image_size", args.max_image_size),
                 ("gpu_index", args.gpu_index if args.gpu_index >= 0 else None)]
-    for step, command in method_commands(method, colmap, workspace, settings):
+    has_mono = (scene / "mono_depth").is_dir()
+    for step, command in method_commands(method, colmap, workspace, settings,
+                                         has_mono):
         result["commands"].append([str(c) for c in command])
         sampler = GpuMemorySampler(args.gpu_index)
         with sampler if not args.dry_run else NullContext():
@@ -483,7 +492,8 @@ def run_method(method, args, colmap, scene, output):
                                              args.dry_run)
         result[step + "_seconds"] = seconds
         key = "peak_gpu_mib" if step == "kernel" else "priors_peak_gpu_mib"
-        result[key] = sampler.peak
+        if step != "bootstrap":
+            result[key] = sampler.peak
         if returncode != 0:
             result.update(status="failed",
                           message="%s exited with %d; see %s" % (
@@ -592,7 +602,10 @@ def table_rows(results, has_gt):
             row.append(format_value(mean and mean.get("coverage")))
             row.append(format_value(mean and mean.get("agreement")))
         row.append(format_value(result.get("kernel_seconds"), 1))
-        row.append(format_value(result.get("priors_seconds"), 1))
+        # The bootstrap run (real scenes) is part of what the prior costs.
+        priors = [result.get(k) for k in ("priors_seconds", "bootstrap_seconds")
+                  if result.get(k) is not None]
+        row.append(format_value(sum(priors) if priors else None, 1))
         peak = result.get("peak_gpu_mib")
         row.append(format_value(peak, 0) if peak is not None else "n/a")
         row.append(format_count(result.get("fused_points")))

@@ -36,6 +36,6 @@ if(DVP_TESTS_ENABLED)
   dvp_add_test(generator_test
     SRCS generator_test.cc material_test.cc primitives_test.cc
          workspace_io_test.cc
-         scene_options_test.cc
+         scene_options_test.cc suite_scenes_test.cc
     LINK_LIBS dvp_scene_generator)
 endif()

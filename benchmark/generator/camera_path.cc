@@ -122,14 +122,140 @@ std::string ViewName(const int index) {
   return name;
 }
 
+namespace {
+
+// Where one station stands and what it looks at.
+struct StationSpot {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d aim = Eigen::Vector3d::Zero();
+  // The object the station looks at; empty: no line-of-sight check.
+  std::string object_name;
+};
+
+// walk and closeup: in front of an interest point.
+StationSpot InterestSpot(const InterestPoint& interest,
+                         const SceneOptions& options,
+                         Rng* rng) {
+  const bool tiny = options.preset == "tiny";
+  const bool closeup = options.camera_path == "closeup";
+  const double min_distance = closeup ? 1.0 : (tiny ? 2.0 : 2.2);
+  const double max_distance = closeup ? 1.6 : (tiny ? 2.6 : 3.2);
+  const double max_yaw =
+      (closeup ? 20.0 : (tiny ? 25.0 : 35.0)) * kPi / 180.0;
+  const double yaw = rng->Uniform(-max_yaw, max_yaw);
+  const Eigen::Vector3d dir =
+      Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * interest.facing;
+  StationSpot spot;
+  spot.center = interest.aim + rng->Uniform(min_distance, max_distance) * dir;
+  spot.center.z() = rng->Uniform(1.45, 1.7);
+  spot.aim = interest.aim +
+             rng->UniformVector(Eigen::Vector3d(-0.15, -0.15, -0.1),
+                                Eigen::Vector3d(0.15, 0.15, 0.1));
+  spot.object_name = interest.object_name;
+  return spot;
+}
+
+// inward: from half a metre off a wall, across the room's middle.
+StationSpot InwardSpot(const Scene& scene, Rng* rng) {
+  const Eigen::Vector3d lo = scene.room_min;
+  const Eigen::Vector3d hi = scene.room_max;
+  const Eigen::Vector3d mid = 0.5 * (lo + hi);
+  const int wall = rng->UniformInt(0, 3);
+  const double d = rng->Uniform(0.45, 0.8);
+  const double t = rng->Uniform(0.15, 0.85);
+  StationSpot spot;
+  spot.center = wall < 2 ? Eigen::Vector3d(wall == 0 ? lo.x() + d : hi.x() - d,
+                                           lo.y() + t * (hi.y() - lo.y()), 0)
+                         : Eigen::Vector3d(lo.x() + t * (hi.x() - lo.x()),
+                                           wall == 2 ? lo.y() + d : hi.y() - d, 0);
+  spot.center.z() = rng->Uniform(1.4, 1.7);
+  spot.aim = mid + rng->UniformVector(Eigen::Vector3d(-0.8, -0.8, -0.5),
+                                      Eigen::Vector3d(0.8, 0.8, -0.1));
+  return spot;
+}
+
+// corridor: along the long (x) axis, alternately forward and back, looking
+// diagonally at the walls.
+StationSpot CorridorSpot(const Scene& scene,
+                         const int station,
+                         const int num_stations,
+                         Rng* rng) {
+  const Eigen::Vector3d lo = scene.room_min;
+  const Eigen::Vector3d hi = scene.room_max;
+  const double length = hi.x() - lo.x() - 1.6;
+  const double forward = station % 2 == 0 ? 1.0 : -1.0;
+  StationSpot spot;
+  spot.center.x() =
+      lo.x() + 0.8 + length * (station + rng->Uniform(0.0, 1.0)) / num_stations;
+  spot.center.y() = 0.5 * (lo.y() + hi.y()) + rng->Uniform(-0.15, 0.15);
+  spot.center.z() = rng->Uniform(1.45, 1.7);
+  const double yaw = rng->Uniform(-30.0, 30.0) * kPi / 180.0;
+  const Eigen::Vector3d dir =
+      Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+      (forward * Eigen::Vector3d::UnitX());
+  spot.aim = spot.center + 3.0 * dir;
+  spot.aim.z() = rng->Uniform(1.0, 1.4);
+  return spot;
+}
+
+StationSpot DrawSpot(const Scene& scene,
+                     const SceneOptions& options,
+                     const InterestPoint& interest,
+                     const int station,
+                     const int num_stations,
+                     Rng* rng) {
+  if (options.camera_path == "inward") {
+    return InwardSpot(scene, rng);
+  }
+  if (options.camera_path == "corridor") {
+    return CorridorSpot(scene, station, num_stations, rng);
+  }
+  return InterestSpot(interest, options, rng);
+}
+
+// Side by side: nearest neighbours 0.3-0.42 m apart, the next ones twice
+// that. False where a view would stand in an object or not see the aim.
+bool PlaceStationGroup(const Scene& scene,
+                       const StationSpot& spot,
+                       const int station,
+                       const int group,
+                       Rng* rng,
+                       std::vector<View>* candidates) {
+  Eigen::Vector3d forward = spot.aim - spot.center;
+  forward.z() = 0.0;
+  forward.normalize();
+  const Eigen::Vector3d lateral =
+      forward.cross(Eigen::Vector3d::UnitZ()).normalized();
+  const double spacing = rng->Uniform(0.3, 0.42);
+  for (int k = 0; k < group; ++k) {
+    const double offset = (k - 0.5 * (group - 1)) * spacing;
+    const Eigen::Vector3d jitter = rng->UniformVector(
+        Eigen::Vector3d(-0.04, -0.1, -0.08), Eigen::Vector3d(0.04, 0.1, 0.08));
+    const Eigen::Vector3d c = spot.center + (offset + jitter.x()) * lateral +
+                              jitter.y() * forward +
+                              jitter.z() * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d look = spot.aim + rng->UniformVector(-0.05, 0.05);
+    const double roll = rng->Uniform(-2.0, 2.0) * kPi / 180.0;
+    if (!FreeCameraSpot(scene, c) ||
+        (!spot.object_name.empty() &&
+         !SeesAim(scene, c, look, spot.object_name))) {
+      return false;
+    }
+    View view;
+    view.station = station;
+    view.rotation = LookAt(c, look, roll);
+    view.translation = -view.rotation * c;
+    candidates->push_back(view);
+  }
+  return true;
+}
+
+}  // namespace
+
 std::vector<View> MakeCameraPath(const Scene& scene,
                                  const SceneOptions& options) {
   THROW_CHECK(!scene.interests.empty());
   Rng rng(options.seed, Stream::kCameras);
-  const bool tiny = options.preset == "tiny";
-  const double min_distance = tiny ? 2.0 : 2.2;
-  const double max_distance = tiny ? 2.6 : 3.2;
-  const double max_yaw = (tiny ? 25.0 : 35.0) * kPi / 180.0;
 
   // Walk around the room: visit the interest points in angular order.
   const Eigen::Vector3d room_center = 0.5 * (scene.room_min + scene.room_max);
@@ -144,7 +270,9 @@ std::vector<View> MakeCameraPath(const Scene& scene,
   const int num_interests = static_cast<int>(order.size());
   const int first = rng.UniformInt(0, num_interests - 1);
 
-  const int num_stations = std::max(1, options.num_views / 4);
+  // Groups of four on a walk; of three elsewhere, for more distinct stations.
+  const int group_size = options.camera_path == "walk" ? 4 : 3;
+  const int num_stations = std::max(1, options.num_views / group_size);
   std::vector<View> views;
   for (int station = 0; station < num_stations; ++station) {
     const int group = options.num_views / num_stations +
@@ -153,46 +281,10 @@ std::vector<View> MakeCameraPath(const Scene& scene,
         order[(first + station * num_interests / num_stations) % num_interests];
     bool placed = false;
     for (int attempt = 0; attempt < kMaxStationTries && !placed; ++attempt) {
-      const double yaw = rng.Uniform(-max_yaw, max_yaw);
-      const Eigen::Vector3d dir =
-          Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * interest.facing;
-      Eigen::Vector3d c0 =
-          interest.aim + rng.Uniform(min_distance, max_distance) * dir;
-      c0.z() = rng.Uniform(1.45, 1.7);
-      const Eigen::Vector3d aim =
-          interest.aim + rng.UniformVector(Eigen::Vector3d(-0.15, -0.15, -0.1),
-                                           Eigen::Vector3d(0.15, 0.15, 0.1));
-      Eigen::Vector3d forward = aim - c0;
-      forward.z() = 0.0;
-      forward.normalize();
-      const Eigen::Vector3d lateral =
-          forward.cross(Eigen::Vector3d::UnitZ()).normalized();
-      // Side by side: nearest neighbours 0.3-0.42 m apart, the next ones
-      // twice that.
-      const double spacing = rng.Uniform(0.3, 0.42);
+      const StationSpot spot =
+          DrawSpot(scene, options, interest, station, num_stations, &rng);
       std::vector<View> candidates;
-      bool valid = true;
-      for (int k = 0; k < group && valid; ++k) {
-        const double offset = (k - 0.5 * (group - 1)) * spacing;
-        const Eigen::Vector3d jitter = rng.UniformVector(
-            Eigen::Vector3d(-0.04, -0.1, -0.08), Eigen::Vector3d(0.04, 0.1, 0.08));
-        const Eigen::Vector3d c = c0 + (offset + jitter.x()) * lateral +
-                                  jitter.y() * forward +
-                                  jitter.z() * Eigen::Vector3d::UnitZ();
-        const Eigen::Vector3d look = aim + rng.UniformVector(-0.05, 0.05);
-        const double roll = rng.Uniform(-2.0, 2.0) * kPi / 180.0;
-        if (!FreeCameraSpot(scene, c) ||
-            !SeesAim(scene, c, look, interest.object_name)) {
-          valid = false;
-          break;
-        }
-        View view;
-        view.station = station;
-        view.rotation = LookAt(c, look, roll);
-        view.translation = -view.rotation * c;
-        candidates.push_back(view);
-      }
-      if (valid) {
+      if (PlaceStationGroup(scene, spot, station, group, &rng, &candidates)) {
         views.insert(views.end(), candidates.begin(), candidates.end());
         placed = true;
       }
@@ -200,7 +292,8 @@ std::vector<View> MakeCameraPath(const Scene& scene,
     if (!placed) {
       LOG(FATAL_THROW) << "Found no free camera station in front of "
                        << interest.object_name << " (preset "
-                       << options.preset << ", seed " << options.seed
+                       << options.preset << ", camera path "
+                       << options.camera_path << ", seed " << options.seed
                        << "); run again with another --seed or fewer "
                           "--num_views.";
     }

@@ -156,6 +156,37 @@ void MonoDepthSize(const int image_width,
   }
 }
 
+std::vector<float> RemoveThinStructures(const std::vector<float>& depth,
+                                        const std::vector<uint8_t>& thin_mask,
+                                        const int width,
+                                        const int height) {
+  THROW_CHECK_EQ(depth.size(), thin_mask.size());
+  std::vector<float> out = depth;
+  for (int y = 0; y < height; ++y) {
+    const size_t row = static_cast<size_t>(y) * width;
+    int x = 0;
+    while (x < width) {
+      if (thin_mask[row + x] == 0) {
+        ++x;
+        continue;
+      }
+      const int begin = x;
+      while (x < width && thin_mask[row + x] != 0) ++x;
+      // Inverse depth, linear across the gap; one-sided at the borders.
+      const float left = begin > 0 ? depth[row + begin - 1] : 0.0f;
+      const float right = x < width ? depth[row + x] : 0.0f;
+      const double inv_left = left > 0 ? 1.0 / left : (right > 0 ? 1.0 / right : 0);
+      const double inv_right = right > 0 ? 1.0 / right : inv_left;
+      for (int k = begin; k < x; ++k) {
+        const double t = (k - begin + 1.0) / (x - begin + 1.0);
+        const double inv = (1 - t) * inv_left + t * inv_right;
+        out[row + k] = inv > 0 ? static_cast<float>(1.0 / inv) : 0.0f;
+      }
+    }
+  }
+  return out;
+}
+
 MonoDepthMap SimulateMonoDepth(const std::vector<float>& depth,
                                const int image_width,
                                const int image_height,
@@ -193,6 +224,11 @@ MonoDepthMap SimulateMonoDepth(const std::vector<float>& depth,
   map.gain_waves = RandomWaves(&rng, options.max_gain_distortion);
   map.offset_waves = RandomWaves(&rng, options.max_offset_distortion);
   const uint64_t noise_key = rng.Next();
+  // Drawn last, so that maps without drift stay as they were.
+  const double drift_angle =
+      options.scale_drift > 0.0 ? rng.Uniform(0.0, kTwoPi) : 0.0;
+  const double drift_u = options.scale_drift * std::cos(drift_angle);
+  const double drift_v = options.scale_drift * std::sin(drift_angle);
 
   const WaveField gain(map.gain_waves, map.width, map.height);
   const WaveField offset(map.offset_waves, map.width, map.height);
@@ -206,8 +242,10 @@ MonoDepthMap SimulateMonoDepth(const std::vector<float>& depth,
       const double x = (u + 0.5) * sx - 0.5;
       const double y = (v + 0.5) * sy - 0.5;
       const double s = Bilinear(soft, image_width, image_height, x, y);
-      const double distorted =
-          s * (1.0 + gain(u, v)) + map.mean_inverse_depth * offset(u, v);
+      const double drift = drift_u * ((u + 0.5) / map.width - 0.5) +
+                           drift_v * ((v + 0.5) / map.height - 0.5);
+      const double distorted = s * (1.0 + gain(u, v) + drift) +
+                               map.mean_inverse_depth * offset(u, v);
       const double noise = options.noise_rel * map.mean_inverse_depth *
                            HashGaussian(Hash(noise_key, idx));
       map.data[idx] = static_cast<float>(

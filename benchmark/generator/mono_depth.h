@@ -27,6 +27,9 @@ struct MonoDepthOptions {
   double max_offset_distortion = 0.04;
   // Per-pixel noise, relative to the mean inverse depth.
   double noise_rel = 0.004;
+  // Extra linear scale drift across the map, edge to edge, in a random
+  // direction per view (monocular networks drift with distance and tilt).
+  double scale_drift = 0.0;
   uint64_t seed = 0;
   int view_index = 0;
 };
@@ -52,6 +55,14 @@ void MonoDepthSize(int image_width,
                    int long_side,
                    int* width,
                    int* height);
+
+// The depth a monocular network that misses thin structures would see:
+// pixels under `thin_mask` (non-zero) take the inverse depth interpolated
+// between the nearest other pixels of their row.
+std::vector<float> RemoveThinStructures(const std::vector<float>& depth,
+                                        const std::vector<uint8_t>& thin_mask,
+                                        int width,
+                                        int height);
 
 // `depth` is the row-major GT depth of an image_width x image_height view
 // (0 = no surface). Map pixel (u, v) is centred at image point

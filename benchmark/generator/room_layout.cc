@@ -71,8 +71,12 @@ class RoomBuilder {
       : options_(options), rng_(options.seed, Stream::kLayout) {}
 
   Scene Build() {
-    if (options_.preset == "tiny") {
+    if (options_.layout == "tiny") {
       BuildTiny();
+    } else if (options_.layout == "corridor") {
+      BuildCorridor();
+    } else if (options_.layout == "sparse") {
+      BuildSparse();
     } else {
       BuildFurnished(options_.preset == "large");
     }
@@ -139,6 +143,113 @@ class RoomBuilder {
                                      Eigen::Vector3d(0.65, 0.65, 0.0)));
     light.z() = hi.z() - 0.45;
     SetLight(light);
+  }
+
+  // A nearly bare room: what PatchMatch must solve from the walls alone,
+  // plus the cases where planar priors can hurt (a sphere and a cylinder
+  // resting on a table, a board standing in front of a plain wall, the
+  // table's shadow on the floor).
+  void BuildSparse() {
+    MakeRoom(rng_.UniformVector(Eigen::Vector3d(5.0, 4.2, 2.6),
+                                Eigen::Vector3d(6.0, 5.0, 2.7)));
+    const int wall0 = rng_.UniformInt(0, 3);
+    const int table = PlaceTable(GetWall(wall0));
+    AddCurvedObjectsOn(table);
+    PlaceStandingBoard(GetWall((wall0 + 1) % 4));
+    const Wall poster_wall = GetWall((wall0 + 2) % 4);
+    const double s = rng_.Uniform(-0.25, 0.25) * poster_wall.length;
+    PlacePoster(0, {poster_wall.index, s});
+    PosterInterest(poster_wall);
+    SetCentralLight();
+  }
+
+  // A long narrow room seen along its axis: posters on both long walls, one
+  // box, and a board standing in front of the far wall.
+  void BuildCorridor() {
+    MakeRoom(rng_.UniformVector(Eigen::Vector3d(7.5, 2.6, 2.5),
+                                Eigen::Vector3d(8.5, 2.9, 2.6)));
+    const int side = rng_.UniformInt(2, 3);
+    PlaceWallBox(0, GetWall(side));
+    PlaceStandingBoard(GetWall(1));
+    for (int i = 0; i < 4; ++i) {
+      const Wall wall = GetWall(2 + (i % 2));
+      const double s = (i < 2 ? -0.25 : 0.25) * wall.length +
+                       rng_.Uniform(-0.5, 0.5);
+      PlacePoster(i, {wall.index, s});
+    }
+    SetCentralLight();
+  }
+
+  void SetCentralLight() {
+    const Eigen::Vector3d& lo = scene_.room_min;
+    const Eigen::Vector3d& hi = scene_.room_max;
+    Eigen::Vector3d light = lo + (hi - lo).cwiseProduct(rng_.UniformVector(
+                                     Eigen::Vector3d(0.35, 0.35, 0.0),
+                                     Eigen::Vector3d(0.65, 0.65, 0.0)));
+    light.z() = hi.z() - 0.45;
+    SetLight(light);
+  }
+
+  // A textured board on the floor, well in front of a plain wall: a large
+  // depth jump whose background has no texture.
+  void PlaceStandingBoard(const Wall& wall) {
+    for (int attempt = 0; attempt < kMaxPlacementTries; ++attempt) {
+      const double width = rng_.Uniform(0.7, 1.0);
+      const double height = rng_.Uniform(1.0, 1.4);
+      const double d = rng_.Uniform(0.6, 1.0);
+      const double margin = 0.5 * width + 0.3;
+      if (wall.length < 2.0 * margin) {
+        continue;
+      }
+      const double s = rng_.Uniform(-0.5 * wall.length + margin,
+                                    0.5 * wall.length - margin);
+      const Shape shape = Shape::Box(
+          WallPoint(wall, s, d, 0.5 * height),
+          WallFrame(wall, rng_.Uniform(-0.25, 0.25)),
+          0.5 * Eigen::Vector3d(width, 0.03, height));
+      if (!Reserve(shape)) {
+        continue;
+      }
+      const int board = Add("standing_board", "furniture", shape,
+                            AddMaterial(TexturedMaterial("standing_board")));
+      Interest(board, 0.8, wall.normal);
+      return;
+    }
+    PlacementFailed("the standing board");
+  }
+
+  // A sphere and a cylinder resting on the table top.
+  void AddCurvedObjectsOn(const int table) {
+    const Shape& top = scene_.objects[table].shape;
+    const Eigen::Vector3d surface =
+        top.center + top.rotation.col(2) * top.half_size.z();
+    const double radius = rng_.Uniform(0.12, 0.17);
+    const double sphere_x = rng_.Uniform(0.2, 0.5) * top.half_size.x();
+    Add("table_sphere", "curved",
+        Shape::Sphere(surface + top.rotation.col(0) * sphere_x +
+                          Eigen::Vector3d(0, 0, radius),
+                      radius),
+        AddMaterial(TexturedMaterial("table_sphere")));
+    const double can_radius = rng_.Uniform(0.06, 0.09);
+    const double can_half_height = rng_.Uniform(0.1, 0.15);
+    const double can_x = -rng_.Uniform(0.3, 0.6) * top.half_size.x();
+    Add("table_cylinder", "curved",
+        Shape::Cylinder(surface + top.rotation.col(0) * can_x +
+                            Eigen::Vector3d(0, 0, can_half_height),
+                        Eigen::Matrix3d::Identity(), can_radius,
+                        can_half_height),
+        AddMaterial(TexturedMaterial("table_cylinder")));
+  }
+
+  // The last poster on `wall` as a place to look at: views of it see
+  // mostly plain wall.
+  void PosterInterest(const Wall& wall) {
+    const SceneObject& poster = scene_.objects.back();
+    InterestPoint interest;
+    interest.object_name = poster.name;
+    interest.aim = poster.shape.center;
+    interest.facing = wall.normal;
+    scene_.interests.push_back(interest);
   }
 
   void MakeRoom(const Eigen::Vector3d& size) {
@@ -496,7 +607,7 @@ class RoomBuilder {
     PlacementFailed("the ramp");
   }
 
-  void PlaceTable(const Wall& wall) {
+  int PlaceTable(const Wall& wall) {
     for (int attempt = 0; attempt < kMaxPlacementTries; ++attempt) {
       const double sx = rng_.Uniform(1.0, 1.4);
       const double sy = rng_.Uniform(0.6, 0.8);
@@ -546,7 +657,7 @@ class RoomBuilder {
           item_material);
       Interest(table, 0.9, wall.normal);
       anchors_.push_back({wall.index, s});
-      return;
+      return table;
     }
     PlacementFailed("the table");
   }
@@ -618,7 +729,7 @@ class RoomBuilder {
     const Eigen::Vector3d extent = scene_.room_max - scene_.room_min;
     scene_.light.position = position;
     scene_.light.falloff_radius = 0.8;
-    scene_.light.ambient = 0.15;
+    scene_.light.ambient = options_.ambient;
     // About 0.7 irradiance on a wall half a room away.
     scene_.light.intensity =
         0.9 * (0.25 * (extent.x() * extent.x() + extent.y() * extent.y()) +

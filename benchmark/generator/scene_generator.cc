@@ -69,6 +69,20 @@ void WriteStereoConfigs(const std::string& root,
   WriteFileAtomic(JoinPaths(root, "stereo/fusion.cfg"), fusion.str());
 }
 
+// Pixels that show a thin structure (table legs, the pole).
+std::vector<uint8_t> ThinMask(const Scene& scene,
+                              const std::vector<float>& segments) {
+  std::vector<uint8_t> mask(segments.size(), 0);
+  for (size_t i = 0; i < segments.size(); ++i) {
+    const int id = static_cast<int>(segments[i]);
+    int face = 0;
+    if (id > 0 && scene.ObjectOfSegment(id, &face).role == "thin") {
+      mask[i] = 255;
+    }
+  }
+  return mask;
+}
+
 }  // namespace
 
 GenerationSummary GenerateScene(const SceneOptions& unresolved) {
@@ -101,6 +115,9 @@ GenerationSummary GenerateScene(const SceneOptions& unresolved) {
   MonoDepthOptions mono_options;
   mono_options.long_side = options.mono_long_side;
   mono_options.seed = options.seed;
+  mono_options.blur_sigma_px = options.mono_blur_px;
+  mono_options.max_gain_distortion = options.mono_gain_distortion;
+  mono_options.scale_drift = options.mono_scale_drift;
 
   GtPointCloud cloud(options.gt_voxel_size);
   std::vector<MonoDepthMap> mono(views.size());
@@ -121,7 +138,12 @@ GenerationSummary GenerateScene(const SceneOptions& unresolved) {
                    1, rendered.textureless);
 
     mono_options.view_index = static_cast<int>(i);
-    mono[i] = SimulateMonoDepth(rendered.depth, w, h, mono_options);
+    mono[i] = SimulateMonoDepth(
+        options.mono_drop_thin
+            ? RemoveThinStructures(rendered.depth,
+                                   ThinMask(scene, rendered.segments), w, h)
+            : rendered.depth,
+        w, h, mono_options);
     const std::string stem = view.name.substr(0, view.name.rfind('.'));
     WriteNpyAtomic(JoinPaths(root, "mono_depth", stem + ".npy"),
                    mono[i].height, mono[i].width, mono[i].data);

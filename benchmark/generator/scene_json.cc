@@ -12,6 +12,10 @@ void WriteOptions(const SceneOptions& o, JsonWriter* w) {
   w->BeginObject();
   w->Key("preset");
   w->String(o.preset);
+  w->Key("layout");
+  w->String(o.layout);
+  w->Key("camera_path");
+  w->String(o.camera_path);
   w->Key("seed");
   w->Uint(o.seed);
   w->Key("width");
@@ -38,6 +42,16 @@ void WriteOptions(const SceneOptions& o, JsonWriter* w) {
   w->Int(o.mono_long_side);
   w->Key("gt_voxel_size");
   w->Number(o.gt_voxel_size);
+  w->Key("ambient");
+  w->Number(o.ambient);
+  w->Key("mono_blur_px");
+  w->Number(o.mono_blur_px);
+  w->Key("mono_gain_distortion");
+  w->Number(o.mono_gain_distortion);
+  w->Key("mono_scale_drift");
+  w->Number(o.mono_scale_drift);
+  w->Key("mono_drop_thin");
+  w->Int(o.mono_drop_thin ? 1 : 0);
   w->EndObject();
 }
 

@@ -21,6 +21,8 @@ struct PresetDefaults {
 bool LookupPreset(const std::string& preset, PresetDefaults* defaults) {
   if (preset == "tiny") {
     *defaults = {200, 150, 7, 60};
+  } else if (preset == "small") {
+    *defaults = {768, 480, 8, 120};
   } else if (preset == "medium") {
     *defaults = {1280, 800, 18, 150};
   } else if (preset == "large") {
@@ -70,6 +72,32 @@ std::map<std::string, Setter> MakeSetters(SceneOptions* o) {
   std::map<std::string, Setter> setters;
   setters["preset"] = [o](const std::string& v) {
     o->preset = v;
+    return true;
+  };
+  setters["layout"] = [o](const std::string& v) {
+    o->layout = v;
+    return true;
+  };
+  setters["camera_path"] = [o](const std::string& v) {
+    o->camera_path = v;
+    return true;
+  };
+  setters["ambient"] = [o](const std::string& v) {
+    return ParseDouble(v, &o->ambient);
+  };
+  setters["mono_blur_px"] = [o](const std::string& v) {
+    return ParseDouble(v, &o->mono_blur_px);
+  };
+  setters["mono_gain_distortion"] = [o](const std::string& v) {
+    return ParseDouble(v, &o->mono_gain_distortion);
+  };
+  setters["mono_scale_drift"] = [o](const std::string& v) {
+    return ParseDouble(v, &o->mono_scale_drift);
+  };
+  setters["mono_drop_thin"] = [o](const std::string& v) {
+    int flag = 0;
+    if (!ParseInt(v, &flag) || (flag != 0 && flag != 1)) return false;
+    o->mono_drop_thin = flag == 1;
     return true;
   };
   setters["output_path"] = [o](const std::string& v) {
@@ -133,6 +161,10 @@ SceneOptions SceneOptions::Resolved() const {
   if (resolved.points_per_view == 0) {
     resolved.points_per_view = defaults.points_per_view;
   }
+  if (resolved.layout.empty()) {
+    resolved.layout = preset == "tiny" ? "tiny" : "furnished";
+  }
+  if (resolved.camera_path.empty()) resolved.camera_path = "walk";
   return resolved;
 }
 
@@ -140,7 +172,20 @@ bool SceneOptions::Check() const {
   PresetDefaults defaults;
   if (!LookupPreset(preset, &defaults)) {
     LOG(ERROR) << "Unknown --preset '" << preset
-               << "': use tiny, medium or large.";
+               << "': use tiny, small, medium or large.";
+    return false;
+  }
+  const bool tiny_layout = layout == "tiny";
+  if (!(layout == "furnished" || layout == "corridor" || layout == "sparse" ||
+        (tiny_layout && preset == "tiny"))) {
+    LOG(ERROR) << "Unknown --layout '" << layout
+               << "': use furnished, corridor or sparse.";
+    return false;
+  }
+  if (!(camera_path == "walk" || camera_path == "closeup" ||
+        camera_path == "inward" || camera_path == "corridor")) {
+    LOG(ERROR) << "Unknown --camera_path '" << camera_path
+               << "': use walk, closeup, inward or corridor.";
     return false;
   }
   if (output_path.empty()) {
@@ -158,6 +203,13 @@ bool SceneOptions::Check() const {
   CHECK_OPTION_GE(texture_strength, 0.0);
   CHECK_OPTION_LE(texture_strength, 0.3);
   CHECK_OPTION_GE(noise_sigma, 0.0);
+  CHECK_OPTION_GE(ambient, 0.0);
+  CHECK_OPTION_LE(ambient, 1.0);
+  CHECK_OPTION_GE(mono_blur_px, 0.0);
+  CHECK_OPTION_GE(mono_gain_distortion, 0.0);
+  CHECK_OPTION_LT(mono_gain_distortion, 0.5);
+  CHECK_OPTION_GE(mono_scale_drift, 0.0);
+  CHECK_OPTION_LT(mono_scale_drift, 0.9);
   CHECK_OPTION_GE(num_sources, 1);
   CHECK_OPTION_GT(fov_deg, 20.0);
   CHECK_OPTION_LT(fov_deg, 120.0);
@@ -221,9 +273,16 @@ void PrintSceneOptionsUsage(std::ostream& stream) {
       << "Usage: dvp_make_scene --output_path DIR [options]\n"
          "Renders a synthetic indoor room as a COLMAP dense workspace with\n"
          "ground truth (gt/) and simulated monocular depth (mono_depth/).\n\n"
-         "  --preset tiny|medium|large  scene size (default medium)\n"
-         "                              tiny 200x150 x7, medium 1280x800 x18,\n"
-         "                              large 2560x1600 x24\n"
+         "  --preset tiny|small|medium|large  scene size (default medium)\n"
+         "                              tiny 200x150 x7, small 768x480 x8,\n"
+         "                              medium 1280x800 x18, large 2560x1600 x24\n"
+         "  --layout furnished|corridor|sparse  room content (default furnished)\n"
+         "  --camera_path walk|closeup|inward|corridor  views (default walk)\n"
+         "  --ambient A                 ambient light share (default 0.15)\n"
+         "  --mono_blur_px S            mono depth edge blur (default 2)\n"
+         "  --mono_gain_distortion G    mono depth wave distortion (default 0.08)\n"
+         "  --mono_scale_drift D        mono depth linear scale drift (default 0)\n"
+         "  --mono_drop_thin 0|1        thin objects missing in mono depth\n"
          "  --output_path DIR           workspace to write (required)\n"
          "  --seed N                    random seed (default 0)\n"
          "  --width W --height H        image size (default: preset)\n"

@@ -64,6 +64,42 @@ TEST(SceneOptions, CheckRejectsInvalidSettings) {
   EXPECT_FALSE(options.Resolved().Check());
 }
 
+TEST(SceneOptions, SuiteOptionsParseAndCheck) {
+  SceneOptions options;
+  std::string error;
+  ASSERT_TRUE(Parse({"--preset", "small", "--output_path", "/tmp/x",
+                     "--layout", "corridor", "--camera_path", "corridor",
+                     "--ambient", "0.05", "--mono_scale_drift", "0.3",
+                     "--mono_drop_thin", "1", "--mono_blur_px", "5"},
+                    &options, &error))
+      << error;
+  const SceneOptions resolved = options.Resolved();
+  EXPECT_EQ(resolved.width, 768);
+  EXPECT_EQ(resolved.layout, "corridor");
+  EXPECT_EQ(resolved.camera_path, "corridor");
+  EXPECT_EQ(resolved.ambient, 0.05);
+  EXPECT_TRUE(resolved.mono_drop_thin);
+  EXPECT_TRUE(resolved.Check());
+  EXPECT_FALSE(Parse({"--mono_drop_thin", "2"}, &options, &error));
+
+  SceneOptions defaults;
+  defaults.output_path = "/tmp/x";
+  EXPECT_EQ(defaults.Resolved().layout, "furnished");
+  EXPECT_EQ(defaults.Resolved().camera_path, "walk");
+  defaults.preset = "tiny";
+  EXPECT_EQ(defaults.Resolved().layout, "tiny");
+
+  SceneOptions bad = resolved;
+  bad.layout = "castle";
+  EXPECT_FALSE(bad.Check());
+  bad = resolved;
+  bad.camera_path = "drone";
+  EXPECT_FALSE(bad.Check());
+  bad = resolved;
+  bad.layout = "tiny";  // tiny's room only with the tiny preset
+  EXPECT_FALSE(bad.Check());
+}
+
 }  // namespace
 }  // namespace dvp_bench
 }  // namespace colmap

@@ -50,6 +50,15 @@ int RunDvpPatchMatchStereo(int argc, char** argv) {
                            "Anchor patch warped out of a source image: 0 max cost (APD), "
                            "1 skip per plane, 2 skip by the current plane");
   options.AddDefaultOption(p + "anchor_max_radius", &o.anchor_max_radius);
+  options.AddDefaultOption(p + "anchor_area_fallback", &o.anchor_area_fallback,
+                           "Sector without an anchor in p's area takes one from any area (ours)");
+  options.AddDefaultOption(p + "area_aware_patches", &o.area_aware_patches,
+                           "p's patch ignores samples of other homogeneous areas (ours)");
+  options.AddDefaultOption(p + "planar_prior_weight", &o.planar_prior_weight,
+                           "Planar prior for unreliable pixels, 0 off (ours, after ACMP)");
+  options.AddDefaultOption(p + "planar_prior_depth_sigma", &o.planar_prior_depth_sigma,
+                           "relative depth");
+  options.AddDefaultOption(p + "planar_prior_normal_sigma_deg", &o.planar_prior_normal_sigma_deg);
   options.AddDefaultOption(p + "reliable_max_cost", &o.reliable_max_cost);
   options.AddDefaultOption(p + "reliable_margin", &o.reliable_margin);
   options.AddDefaultOption(p + "cross_view_prior", &o.cross_view_prior,

@@ -1,6 +1,7 @@
 # The DVP PatchMatch kernel: shared per-pixel code (*.h), the CPU and CUDA
 # backends, and the controller over a COLMAP workspace.
 set(_kernel_sources
+  area_planes.h area_planes.cc
   backend.h backend_cpu.cc
   dvp_patch_match.h dvp_patch_match.cc
   image_pyramid.h image_pyramid.cc
@@ -29,7 +30,7 @@ endif()
 if(DVP_TESTS_ENABLED)
   dvp_add_test(dvp_kernel_math_test
     SRCS pixel_math_test.cc matching_cost_test.cc epipolar_test.cc anchors_test.cc
-         view_selection_test.cc geometry_priors_test.cc
+         view_selection_test.cc geometry_priors_test.cc area_planes_test.cc
     LINK_LIBS colmap_dvp_kernel)
   dvp_add_test(dvp_kernel_work_queue_test
     SRCS work_queue_test.cc
@@ -38,6 +39,6 @@ if(DVP_TESTS_ENABLED)
     SRCS dvp_patch_match_test.cc
     LINK_LIBS colmap_dvp_kernel colmap_scene)
   dvp_add_test(dvp_kernel_backend_test
-    SRCS backend_test.cc
+    SRCS backend_test.cc planar_prior_test.cc occlusion_edge_test.cc
     LINK_LIBS colmap_dvp_kernel)
 endif()

@@ -35,7 +35,7 @@ DVP_HD bool ClassifyReliable(const PassContext& ctx, int x, int y) {
   if (!(plane.depth > 0) || mask == 0) return false;
   RefPatch patch;
   GatherRefPatch(ctx.ref, x, y, p.patch_radius, p.patch_step, p.sigma_color, p.sigma_spatial,
-                 &patch);
+                 &patch, PatchLabels(ctx), LabelAt(ctx, x, y));
   if (!patch.valid) return false;
   const float u = static_cast<float>(x), v = static_cast<float>(y);
 
@@ -105,35 +105,10 @@ DVP_HD bool FitInverseDepthPlane(const Intrinsics& K, const float* us, const flo
       r[a] += q[a] * w;
     }
   }
-  const double det = S[0][0] * (S[1][1] * S[2][2] - S[1][2] * S[2][1]) -
-                     S[0][1] * (S[1][0] * S[2][2] - S[1][2] * S[2][0]) +
-                     S[0][2] * (S[1][0] * S[2][1] - S[1][1] * S[2][0]);
-  if (fabs(det) < 1e-9) return false;
   double sol[3];
-  for (int k = 0; k < 3; ++k) {
-    double M[3][3];
-    for (int a = 0; a < 3; ++a) {
-      for (int b = 0; b < 3; ++b) M[a][b] = (b == k) ? r[a] : S[a][b];
-    }
-    sol[k] = (M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
-              M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
-              M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0])) /
-             det;
-  }
-  const float a = static_cast<float>(sol[0]);
-  const float b = static_cast<float>(sol[1]);
-  const float c = static_cast<float>(sol[2]);  // inverse depth at (u, v)
-  if (!(c > 0)) return false;
-  // 1/z = a (u' - u) + b (v' - v) + c. With ray = ((u'-cx)/fx, (v'-cy)/fy, 1)
-  // and the plane n . X = -c0, 1/z = -(n . ray) / c0, so n is proportional
-  // to (a fx, b fy, c + a (cx - u) + b (cy - v)) up to sign.
-  Vec3 normal = Normalized(MakeVec3(a * K.fx, b * K.fy, c + a * (K.cx - u) + b * (K.cy - v)));
-  const Vec3 ray = PixelRay(K, u, v);
-  if (Dot(normal, ray) > 0) normal = -normal;
-  if (fabsf(Dot(normal, Normalized(ray))) < 0.05f) return false;  // grazing plane
-  plane->n = normal;
-  plane->depth = 1.0f / c;
-  return true;
+  if (!SolveCramer3(S, r, 1e-9, sol)) return false;
+  return InverseDepthPlaneAt(K, static_cast<float>(sol[0]), static_cast<float>(sol[1]),
+                             static_cast<float>(sol[2]), u, v, plane);
 }
 
 // Robust plane through the anchors: every triple of anchors proposes the
@@ -214,6 +189,10 @@ DVP_HD void SearchAnchors(const PassContext& ctx, int x, int y) {
     const float theta0 = rotation + k * kSector;
     int best_x = -1, best_y = -1;
     float best_cost = 1e30f;
+    // The nearest reliable pixel of any area, for anchor_area_fallback.
+    int any_x = -1, any_y = -1;
+    float any_cost = 1e30f;
+    bool any_done = false;
     for (int step = 0;; ++step) {
       const float radius = step < 5 ? static_cast<float>(2 << step) : 32.0f + 25.0f * (step - 4);
       if (radius > p.anchor_max_radius) break;
@@ -232,6 +211,11 @@ DVP_HD void SearchAnchors(const PassContext& ctx, int x, int y) {
             if (!InImage(ctx, ax, ay) || (ax == x && ay == y)) continue;
             const int a = PixelIndex(ctx, ax, ay);
             if (!ctx.state.reliable[a]) continue;
+            if (!any_done && ctx.state.costs[a] < any_cost) {
+              any_cost = ctx.state.costs[a];
+              any_x = ax;
+              any_y = ay;
+            }
             if (filter && LabelAt(ctx, ax, ay) != own_label) continue;  // s in R_p
             if (ctx.state.costs[a] < best_cost) {
               best_cost = ctx.state.costs[a];
@@ -241,7 +225,12 @@ DVP_HD void SearchAnchors(const PassContext& ctx, int x, int y) {
           }
         }
       }
+      any_done = any_x >= 0;
       if (best_x >= 0) break;
+    }
+    if (best_x < 0 && filter && p.anchor_area_fallback) {
+      best_x = any_x;
+      best_y = any_y;
     }
     if (best_x < 0) continue;
     anchors[2 * num] = static_cast<int16_t>(best_x);

@@ -138,6 +138,35 @@ TEST(SearchAnchors, EdgeAlignedAnchorsStayInTheHomogeneousArea) {
   EXPECT_EQ(hc.num_anchors[r], 0);
 }
 
+// anchor_area_fallback: a pixel whose area holds no reliable pixel (a plain
+// wall around a poster) takes its anchors from the other areas, and the
+// anchor plane is still the true plane; without it, it has none.
+TEST(SearchAnchors, AreaFallbackGivesAnchorsWhereTheOwnAreaHasNone) {
+  TexturedPlane plane;
+  HostContext hc(96, 72, plane);
+  const int px = 24, py = 36, boundary_x = 40;
+  hc.labels.assign(hc.reliable.size(), 1.0f);
+  for (int y = 0; y < hc.height; ++y)
+    for (int x = 0; x < boundary_x; ++x) {
+      hc.labels[y * hc.width + x] = 0.0f;  // p's area: unreliable throughout
+      hc.reliable[y * hc.width + x] = 0;
+    }
+  hc.ctx.state.labels = hc.labels.data();
+  const int idx = py * hc.width + px;
+  hc.ctx.params.edge_aligned_anchors = true;
+  hc.ctx.params.anchor_area_fallback = false;
+  SearchAnchors(hc.ctx, px, py);
+  EXPECT_EQ(hc.num_anchors[idx], 0);
+
+  hc.ctx.params.anchor_area_fallback = true;
+  SearchAnchors(hc.ctx, px, py);
+  EXPECT_GE(hc.num_anchors[idx], 3);
+  for (int a = 0; a < hc.num_anchors[idx]; ++a) {
+    EXPECT_GE(hc.anchors[idx * 2 * kNumAnchors + 2 * a], boundary_x);
+  }
+  EXPECT_NEAR(hc.anchor_planes[idx].depth, 2.0f, 1e-3f);
+}
+
 }  // namespace
 }  // namespace dvp
 }  // namespace mvs

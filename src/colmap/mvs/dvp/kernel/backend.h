@@ -32,6 +32,9 @@ struct PassProblem {
   Intrinsics K;
   std::vector<PassSource> sources;
   const HostImage* labels = nullptr;  // nullptr or empty: no prior
+  // Per pixel, its area's monocular plane (depth <= 0: none); nullptr or
+  // empty: no planar prior from the monocular depth.
+  const std::vector<Plane>* area_planes = nullptr;
   // Initial planes (size width * height); ignored when random_init.
   const std::vector<Plane>* init_planes = nullptr;
   bool random_init = true;

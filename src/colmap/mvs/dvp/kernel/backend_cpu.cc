@@ -65,6 +65,12 @@ class CpuExecutor {
     if (problem.labels != nullptr && !problem.labels->Empty()) {
       ctx_.state.labels = problem.labels->data.data();
     }
+    if (problem.area_planes != nullptr && !problem.area_planes->empty()) {
+      if (problem.area_planes->size() != static_cast<size_t>(ref.width) * ref.height) {
+        throw std::invalid_argument("area planes size");
+      }
+      ctx_.state.area_planes = problem.area_planes->data();
+    }
   }
 
   void Init(const KernelParams& params, bool random_init) {

@@ -134,6 +134,12 @@ class CudaExecutor {
       labels_.Upload(problem.labels->data.data(), n);
       ctx_.state.labels = labels_.get();
     }
+    if (problem.area_planes != nullptr && !problem.area_planes->empty()) {
+      if (problem.area_planes->size() != n) throw std::invalid_argument("area planes size");
+      area_planes_.Allocate(n);
+      area_planes_.Upload(problem.area_planes->data(), n);
+      ctx_.state.area_planes = area_planes_.get();
+    }
 
     const size_t num_views = problem.sources.size();
     src_images_.resize(num_views);
@@ -242,6 +248,7 @@ class CudaExecutor {
   DeviceBuffer<Plane> anchor_planes_;
   DeviceBuffer<float> depth_;
   DeviceBuffer<float> labels_;
+  DeviceBuffer<Plane> area_planes_;
   DeviceBuffer<SourceView> views_;
   std::vector<std::unique_ptr<DeviceBuffer<float>>> src_images_;
   std::vector<std::unique_ptr<DeviceBuffer<float>>> src_depths_;

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "colmap/mvs/dvp/kernel/area_planes.h"
 #include "colmap/mvs/dvp/kernel/backend.h"
 #include "colmap/mvs/dvp/kernel/image_pyramid.h"
 #include "colmap/mvs/dvp/kernel/problem_config.h"
@@ -341,12 +342,17 @@ DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
 
   const std::string prior_path =
       options.prior_path.empty() ? JoinPaths(stereo_path, "dvp_priors") : options.prior_path;
-  const bool want_labels = options.use_anchors && options.edge_aligned_anchors;
+  const bool planar_prior = options.planar_prior_weight > 0;
+  const bool want_labels = (options.use_anchors && options.edge_aligned_anchors) || planar_prior ||
+                           options.area_aware_patches;
+  const bool want_prior_depth = options.init_from_prior_depth || planar_prior;
   const bool have_priors = ExistsDir(prior_path);
-  if ((want_labels || options.init_from_prior_depth) && !have_priors) {
-    if (options.init_from_prior_depth) {
-      throw std::runtime_error("--DvpPatchMatchStereo.init_from_prior_depth needs the priors in " +
-                               prior_path + "; run colmap dvp_prior_extractor first.");
+  if ((want_labels || want_prior_depth) && !have_priors) {
+    if (options.init_from_prior_depth || planar_prior) {
+      throw std::runtime_error(
+          std::string("--DvpPatchMatchStereo.") +
+          (planar_prior ? "planar_prior_weight > 0" : "init_from_prior_depth") +
+          " needs the priors in " + prior_path + "; run colmap dvp_prior_extractor first.");
     }
     LOG(WARNING) << "No priors in " << prior_path
                  << ": running without the depth-edge aligned prior (run colmap "
@@ -382,7 +388,7 @@ DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
       }
       v.labels = ReadPriorMap(path, /*labels=*/true, ow, oh, w, h);
     }
-    if (is_ref[idx] && options.init_from_prior_depth) {
+    if (is_ref[idx] && want_prior_depth) {
       const std::string path = JoinPaths(prior_path, v.name + ".depth.bin");
       if (!ExistsFile(path)) {
         throw std::runtime_error("Prior depth map " + path +
@@ -482,7 +488,7 @@ DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
             pp.random_init = false;
             init = UpsamplePlanes(st.planes, coarse.K, coarse.gray.width, coarse.gray.height, rs.K,
                                   rs.gray.width, rs.gray.height);
-          } else if (!ref.prior_depth.Empty()) {
+          } else if (options.init_from_prior_depth && !ref.prior_depth.Empty()) {
             pp.random_init = false;
             const HostImage d = ResampleNearest(ref.prior_depth, rs.gray.width, rs.gray.height);
             init.resize(d.data.size());
@@ -490,6 +496,13 @@ DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
               init[k].depth = d.data[k];
               init[k].n = MakeVec3(0, 0, 0);  // InitPixel draws a facing normal
             }
+          }
+          std::vector<Plane> area_planes;
+          if (planar_prior && !labels.Empty() && !ref.prior_depth.Empty()) {
+            area_planes = AreaPriorPlanes(
+                labels, ResampleNearest(ref.prior_depth, rs.gray.width, rs.gray.height), rs.K,
+                AreaPlaneOptions());
+            pp.area_planes = &area_planes;
           }
           pp.init_planes = &init;
           pp.params = params;

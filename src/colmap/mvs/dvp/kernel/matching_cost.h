@@ -36,6 +36,11 @@ struct RefPatch {
   float mean = 0;
   float var = 0;
   bool valid = false;  // false: textureless or outside the image
+  // Area-aware patches: with labels, samples of another homogeneous area
+  // (label >= 0 and != label) weigh nothing, so a plain pixel beside an
+  // occluding edge does not borrow the foreground's texture.
+  const float* labels = nullptr;
+  float label = -1.0f;
 };
 
 // Bilateral weight of the reference sample at offset (ox, oy) with
@@ -44,16 +49,24 @@ struct RefPatch {
 DVP_HD float RefSample(const RefPatch& patch, int ox, int oy, float* r) {
   const int px = patch.x + ox, py = patch.y + oy;
   if (px < 0 || py < 0 || px >= patch.ref.width || py >= patch.ref.height) return 0.0f;
+  if (patch.labels != nullptr && patch.label >= 0) {
+    const float l = patch.labels[py * patch.ref.width + px];
+    if (l >= 0 && l != patch.label) return 0.0f;
+  }
   *r = At(patch.ref, px, py);
   const float dc = *r - patch.centre;
   return expf(-dc * dc * patch.inv_2sc2 - static_cast<float>(ox * ox + oy * oy) * patch.inv_2ss2);
 }
 
-// Prepares the patch centred at integer pixel (x, y).
+// Prepares the patch centred at integer pixel (x, y); with `labels`, only
+// samples of area `label` (and of no area) count.
 DVP_HD void GatherRefPatch(const ImageView& ref, int x, int y, int radius, int step,
-                           float sigma_color, float sigma_spatial, RefPatch* patch) {
+                           float sigma_color, float sigma_spatial, RefPatch* patch,
+                           const float* labels = nullptr, float label = -1.0f) {
   const int k_max = radius / step;
   patch->ref = ref;
+  patch->labels = labels;
+  patch->label = label;
   patch->n1 = 2 * k_max + 1;
   patch->step = step;
   patch->x = x;

@@ -66,6 +66,32 @@ TEST(GatherRefPatch, SamplesEveryOtherRowAndColumn) {
   EXPECT_TRUE(patch.valid);
 }
 
+// Area-aware patches: a plain pixel beside a textured area of another
+// label has no texture of its own once the other area's samples are left
+// out; samples of its own area and of no area (-1) still count.
+TEST(GatherRefPatch, LabelsConfineThePatchToItsArea) {
+  const int w = 21, h = 21;
+  std::vector<float> data(w * h, 0.5f), labels(w * h, 0.0f);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < 8; ++x) {
+      data[y * w + x] = 0.5f + 0.08f * ((x + 3 * y) % 4);  // textured, area 1
+      labels[y * w + x] = 1.0f;
+    }
+  const ImageView ref{data.data(), w, h};
+  RefPatch patch;
+  GatherRefPatch(ref, 10, 10, 5, 1, 0.2f, 5.0f, &patch);
+  EXPECT_TRUE(patch.valid);  // borrows the texture across the edge
+  GatherRefPatch(ref, 10, 10, 5, 1, 0.2f, 5.0f, &patch, labels.data(), 0.0f);
+  EXPECT_FALSE(patch.valid);
+  // The textured side's boundary column as no area: it counts again.
+  for (int y = 0; y < h; ++y) labels[y * w + 7] = -1.0f;
+  GatherRefPatch(ref, 10, 10, 5, 1, 0.2f, 5.0f, &patch, labels.data(), 0.0f);
+  EXPECT_TRUE(patch.valid);
+  // A boundary pixel (label -1) is confined to nothing.
+  GatherRefPatch(ref, 10, 10, 5, 1, 0.2f, 5.0f, &patch, labels.data(), -1.0f);
+  EXPECT_TRUE(patch.valid);
+}
+
 }  // namespace
 }  // namespace dvp
 }  // namespace mvs

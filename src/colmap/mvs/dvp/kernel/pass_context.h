@@ -47,6 +47,9 @@ struct PixelState {
   // Homogeneous-area labels of the depth-edge aligned prior (-1: boundary),
   // nullptr when no prior is used.
   const float* labels = nullptr;
+  // The plane of each pixel's homogeneous area in the aligned monocular
+  // depth (depth <= 0: none), nullptr when the planar prior is off.
+  const Plane* area_planes = nullptr;
 };
 
 // Policies for an anchor whose patch leaves a source image. The default is
@@ -87,6 +90,22 @@ struct KernelParams {
   // the source image (the paper does not say): see AnchorOutsideSource.
   int anchor_outside_source = 0;
   int anchor_tries = 4;
+  // A sector with no reliable pixel of p's own area takes the nearest
+  // reliable pixel of any area (ours; the paper drops it).
+  bool anchor_area_fallback = false;
+  // A pixel's own patch ignores samples of other homogeneous areas (ours:
+  // the depth-edge prior applied to the patch as well as to the anchors).
+  bool area_aware_patches = false;
+
+  // Planar prior (ours, after ACMP): an unreliable pixel's hypotheses pay
+  // planar_prior_weight * (1 - exp(-e^2 / 2)) for their distance e from the
+  // prior plane (relative depth over depth_sigma, normal angle over
+  // normal_sigma), the prior plane being the anchor plane (reliable pixels
+  // of p's area) or else the area's plane in the aligned monocular depth,
+  // which is also tried as a hypothesis. 0 turns it off.
+  float planar_prior_weight = 0.0f;
+  float planar_prior_depth_sigma = 0.02f;
+  float planar_prior_normal_sigma = 0.26f;  // radians
 
   // Reliability (APD-style cost-curve test).
   int reliability_samples = 21;   // depth samples of the sweep
@@ -152,6 +171,11 @@ DVP_HD bool InImage(const PassContext& ctx, int x, int y) {
 
 DVP_HD float LabelAt(const PassContext& ctx, int x, int y) {
   return ctx.state.labels ? ctx.state.labels[PixelIndex(ctx, x, y)] : -1.0f;
+}
+
+// The labels that pixel (x, y)'s own patch is confined to, or nullptr.
+DVP_HD const float* PatchLabels(const PassContext& ctx) {
+  return ctx.params.area_aware_patches ? ctx.state.labels : nullptr;
 }
 
 // Random streams: one per (pass, iteration, step kind).

@@ -64,6 +64,9 @@ void DvpPatchMatchOptions::Check() const {
   CheckRange("lambda", lambda, 0.0, 1.0);
   CheckRange("min_anchors", min_anchors, 1, kNumAnchors);
   CheckRange("anchor_outside_source", anchor_outside_source, 0, 2);
+  CheckRange("planar_prior_weight", planar_prior_weight, 0.0, 10.0);
+  CheckRange("planar_prior_depth_sigma", planar_prior_depth_sigma, 1e-4, 1.0);
+  CheckRange("planar_prior_normal_sigma_deg", planar_prior_normal_sigma_deg, 0.1, 90.0);
   CheckRange("reliable_max_cost", reliable_max_cost, 0.0, 2.0);
   CheckRange("reliable_margin", reliable_margin, 0.0, 2.0);
   CheckRange("depth_perturbation", depth_perturbation, 0.0, 1.0);
@@ -94,6 +97,12 @@ KernelParams DvpPatchMatchOptions::ToKernelParams() const {
   p.lambda = static_cast<float>(lambda);
   p.min_anchors = min_anchors;
   p.anchor_outside_source = anchor_outside_source;
+  p.anchor_area_fallback = anchor_area_fallback;
+  p.area_aware_patches = area_aware_patches;
+  p.planar_prior_weight = static_cast<float>(planar_prior_weight);
+  p.planar_prior_depth_sigma = static_cast<float>(planar_prior_depth_sigma);
+  p.planar_prior_normal_sigma =
+      static_cast<float>(planar_prior_normal_sigma_deg * 3.14159265358979 / 180.0);
   p.reliable_max_cost = static_cast<float>(reliable_max_cost);
   p.reliable_margin = static_cast<float>(reliable_margin);
   p.num_iterations = num_iterations;

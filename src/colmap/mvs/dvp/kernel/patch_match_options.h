@@ -50,6 +50,14 @@ struct DvpPatchMatchOptions {
   // when the pixel's current plane warps it out (see pass_context.h).
   int anchor_outside_source = 0;
   int anchor_max_radius = -1;        // px at the current scale; -1: half the long side
+  // Ours, beyond the paper (see KernelParams): a sector with no anchor in
+  // p's area takes one from any area; the planar prior's weight (0: off)
+  // and its depth and normal tolerances.
+  bool anchor_area_fallback = false;
+  bool area_aware_patches = false;  // p's patch ignores other areas' samples
+  double planar_prior_weight = 0.0;
+  double planar_prior_depth_sigma = 0.02;
+  double planar_prior_normal_sigma_deg = 15.0;
   double reliable_max_cost = 0.5;
   double reliable_margin = 0.1;
 

@@ -89,6 +89,42 @@ struct Plane {
 };
 
 // Offset c of the plane n . X + c = 0 through the pixel's 3D point.
+// Solves S x = r by Cramer's rule; false when |det S| < min_det.
+DVP_HD bool SolveCramer3(const double S[3][3], const double r[3], double min_det, double x[3]) {
+  const double det = S[0][0] * (S[1][1] * S[2][2] - S[1][2] * S[2][1]) -
+                     S[0][1] * (S[1][0] * S[2][2] - S[1][2] * S[2][0]) +
+                     S[0][2] * (S[1][0] * S[2][1] - S[1][1] * S[2][0]);
+  if (fabs(det) < min_det) return false;
+  for (int k = 0; k < 3; ++k) {
+    double M[3][3];
+    for (int a = 0; a < 3; ++a) {
+      for (int b = 0; b < 3; ++b) M[a][b] = (b == k) ? r[a] : S[a][b];
+    }
+    x[k] = (M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+            M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+            M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0])) /
+           det;
+  }
+  return true;
+}
+
+// The plane at pixel (u, v) whose inverse depth over the image is
+// 1/z = a (u' - u) + b (v' - v) + c. False behind the camera or grazing.
+DVP_HD bool InverseDepthPlaneAt(const Intrinsics& K, float a, float b, float c, float u, float v,
+                                Plane* plane) {
+  if (!(c > 0)) return false;
+  // With ray = ((u'-cx)/fx, (v'-cy)/fy, 1) and the plane n . X = -c0,
+  // 1/z = -(n . ray) / c0, so n is proportional to
+  // (a fx, b fy, c + a (cx - u) + b (cy - v)) up to sign.
+  Vec3 normal = Normalized(MakeVec3(a * K.fx, b * K.fy, c + a * (K.cx - u) + b * (K.cy - v)));
+  const Vec3 ray = PixelRay(K, u, v);
+  if (Dot(normal, ray) > 0) normal = -normal;
+  if (fabsf(Dot(normal, Normalized(ray))) < 0.05f) return false;  // grazing plane
+  plane->n = normal;
+  plane->depth = 1.0f / c;
+  return true;
+}
+
 DVP_HD float PlaneOffset(const Intrinsics& K, const Plane& plane, float u, float v) {
   const Vec3 X = plane.depth * PixelRay(K, u, v);
   return -Dot(plane.n, X);

@@ -50,11 +50,11 @@ DVP_HD void GatherPatchSet(const PassContext& ctx, int x, int y, const Plane& cu
   if (!ps->deformable) {
     ps->num_anchors = 0;
     GatherRefPatch(ctx.ref, x, y, p.patch_radius, p.patch_step, p.sigma_color, p.sigma_spatial,
-                   &ps->centre);
+                   &ps->centre, PatchLabels(ctx), LabelAt(ctx, x, y));
     return;
   }
   GatherRefPatch(ctx.ref, x, y, p.patch_radius, p.centre_patch_step, p.sigma_color,
-                 p.sigma_spatial, &ps->centre);
+                 p.sigma_spatial, &ps->centre, PatchLabels(ctx), LabelAt(ctx, x, y));
   const int16_t* anchors = ctx.state.anchors + 2 * kNumAnchors * idx;
   ps->num_anchors = 0;
   for (int a = 0; a < num_anchors; ++a) {
@@ -70,7 +70,7 @@ DVP_HD void GatherPatchSet(const PassContext& ctx, int x, int y, const Plane& cu
   if (ps->num_anchors == 0) {
     ps->deformable = false;
     GatherRefPatch(ctx.ref, x, y, p.patch_radius, p.patch_step, p.sigma_color, p.sigma_spatial,
-                   &ps->centre);
+                   &ps->centre, PatchLabels(ctx), LabelAt(ctx, x, y));
     return;
   }
   if (p.anchor_outside_source == kAnchorOutsideSkipByCurrent) {
@@ -267,6 +267,32 @@ DVP_HD void InitPixel(const PassContext& ctx, int x, int y, bool random_init) {
   ctx.state.view_masks[idx] = used;
 }
 
+// The planar prior of pixel idx (depth <= 0: none): its anchor plane, from
+// the reliable pixels of its area, or else its area's monocular plane.
+DVP_HD Plane PriorPlane(const PassContext& ctx, int idx) {
+  Plane none;
+  none.depth = -1.0f;
+  if (!(ctx.params.planar_prior_weight > 0) || ctx.state.reliable[idx]) return none;
+  if (ctx.params.use_anchors && ctx.state.anchor_planes[idx].depth > 0) {
+    return ctx.state.anchor_planes[idx];
+  }
+  if (ctx.state.area_planes != nullptr && ctx.state.area_planes[idx].depth > 0) {
+    return ctx.state.area_planes[idx];
+  }
+  return none;
+}
+
+// What a hypothesis pays for leaving the prior plane (0 without a prior).
+DVP_HD float PriorPenalty(const KernelParams& p, const Plane& prior, const Plane& h) {
+  if (!(prior.depth > 0)) return 0.0f;
+  const float ed = (h.depth - prior.depth) / (prior.depth * p.planar_prior_depth_sigma);
+  const float cos_angle = Dot(h.n, prior.n);
+  // 2 (1 - cos) is the squared angle for small angles.
+  const float en2 = 2.0f * (1.0f - cos_angle) /
+                    (p.planar_prior_normal_sigma * p.planar_prior_normal_sigma);
+  return p.planar_prior_weight * (1.0f - expf(-0.5f * (ed * ed + en2)));
+}
+
 // Propagation, view selection and refinement of one pixel.
 DVP_HD void UpdatePixel(const PassContext& ctx, int x, int y) {
   const int idx = PixelIndex(ctx, x, y);
@@ -287,6 +313,11 @@ DVP_HD void UpdatePixel(const PassContext& ctx, int x, int y) {
   if (p.use_anchors && ctx.state.anchor_planes[idx].depth > 0) {
     hyps[num_hyps++] = ctx.state.anchor_planes[idx];
   }
+  const Plane prior = PriorPlane(ctx, idx);
+  if (prior.depth > 0 && ctx.state.area_planes != nullptr &&
+      ctx.state.area_planes[idx].depth > 0 && InDepthRange(p, ctx.state.area_planes[idx].depth)) {
+    hyps[num_hyps++] = ctx.state.area_planes[idx];
+  }
 
   CostMatrix costs;
   for (int h = 0; h < num_hyps; ++h) {
@@ -300,11 +331,16 @@ DVP_HD void UpdatePixel(const PassContext& ctx, int x, int y) {
               ctx.state.view_masks[idx], p, weights, &mask);
   if (p.visibility_restoration) RestoreVisibility(ctx, x, y, hyps[0].depth, weights, &mask);
 
+  // Hypotheses compete on cost plus the prior's penalty; the pixel keeps
+  // its photometric cost (the filter and the anchor search read it).
   int best = 0;
   float best_cost = AggregateCost(costs, 0, weights, ctx.num_views);
+  float best_score = best_cost + PriorPenalty(p, prior, hyps[0]);
   for (int h = 1; h < num_hyps; ++h) {
     const float cost = AggregateCost(costs, h, weights, ctx.num_views);
-    if (cost < best_cost) {
+    const float score = cost + PriorPenalty(p, prior, hyps[h]);
+    if (score < best_score) {
+      best_score = score;
       best_cost = cost;
       best = h;
     }
@@ -346,7 +382,9 @@ DVP_HD void UpdatePixel(const PassContext& ctx, int x, int y) {
   refined[5].depth = pert_depth;  refined[5].n = pert_normal;
   for (int h = 0; h < 6; ++h) {
     const float cost = WeightedCost(ctx, ps, refined[h], u, v, weights);
-    if (cost < best_cost) {
+    const float score = cost + PriorPenalty(p, prior, refined[h]);
+    if (score < best_score) {
+      best_score = score;
       best_cost = cost;
       plane = refined[h];
     }

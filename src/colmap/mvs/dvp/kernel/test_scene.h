@@ -17,7 +17,19 @@ struct TexturedPlane {
   Vec3 n = MakeVec3(0, 0, -1);
   float c = 2.0f;  // z = 2 for the default plane
   float amplitude = 0.35f;
+  // When poster_max_x > poster_min_x, only the rectangle x in [poster_min_x,
+  // poster_max_x], y in [poster_min_y, poster_max_y] of the plane carries
+  // the texture: a poster on a plain wall.
+  float poster_min_x = 0, poster_max_x = 0, poster_min_y = 0, poster_max_y = 0;
+  // Only the poster exists (a board in front of something): rays that miss
+  // it miss the plane.
+  bool poster_only = false;
+  bool OnPoster(Vec3 X) const {
+    return X.x >= poster_min_x && X.x <= poster_max_x && X.y >= poster_min_y &&
+           X.y <= poster_max_y;
+  }
   float Texture(Vec3 X) const {
+    if (poster_max_x > poster_min_x && !OnPoster(X)) return 0.5f;
     return 0.5f + amplitude * (0.5f * std::sin(23.0f * X.x + 3.0f * X.y) +
                                0.3f * std::sin(31.0f * X.y - 7.0f * X.x + 1.0f) +
                                0.2f * std::sin(57.0f * (X.x + X.y)));
@@ -58,8 +70,26 @@ inline HostImage RenderPlane(const TexturedPlane& plane, const Intrinsics& K, co
       const float s = -(plane.c + Dot(plane.n, centre)) / denom;
       if (s <= 0) continue;
       const Vec3 X = centre + s * dir;
+      if (plane.poster_only && !plane.OnPoster(X)) continue;
       img.data[y * width + x] = plane.Texture(X);
       if (depth) depth->data[y * width + x] = s;  // ray has z = 1 in camera frame
+    }
+  }
+  return img;
+}
+
+// Where `front` is in front of `back` (or `back` is missing), front's
+// pixel; elsewhere back's. Both come with their depths.
+inline HostImage Occlude(const HostImage& front, const HostImage& front_depth,
+                         const HostImage& back, const HostImage& back_depth,
+                         HostImage* depth = nullptr) {
+  HostImage img = back;
+  if (depth) *depth = back_depth;
+  for (size_t i = 0; i < img.data.size(); ++i) {
+    const float f = front_depth.data[i], b = back_depth.data[i];
+    if (f > 0 && (b <= 0 || f < b)) {
+      img.data[i] = front.data[i];
+      if (depth) depth->data[i] = f;
     }
   }
   return img;

@@ -14,7 +14,9 @@ namespace mvs {
 namespace dvp {
 
 // Costs of up to this many hypotheses are kept for one pixel update.
-constexpr int kMaxHypotheses = 1 + kNumPropagationCandidates + 1;
+// The current plane, the propagation candidates, the anchor plane and the
+// area's prior plane.
+constexpr int kMaxHypotheses = 1 + kNumPropagationCandidates + 2;
 
 // Per-view costs of every hypothesis, in fixed point: 16 bits per entry
 // halve the largest array of the update kernel's stack frame (see
