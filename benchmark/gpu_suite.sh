@@ -21,7 +21,9 @@ if [ -n "${DVP_SUITE_PREVIOUS:-}" ] && [ -f "$DVP_SUITE_PREVIOUS" ]; then
 fi
 bin=$work/colmap-dvp/bin
 status=0
-PYTHONUNBUFFERED=1 python3 "$here/run_suite.py" --colmap "$bin/colmap" \
+# DVP_SUITE_TIMEOUT (seconds, 0: none) stops the suite early enough to pack
+# what finished; the next call resumes from it.
+PYTHONUNBUFFERED=1 timeout "${DVP_SUITE_TIMEOUT:-0}" python3 "$here/run_suite.py" --colmap "$bin/colmap" \
   --evaluate "$bin/dvp_evaluate" --make_scene "$bin/dvp_make_scene" \
   --output "$work/out" "$@" || status=$?
 # Compact: what the tables are made of, not the maps.

@@ -3,13 +3,16 @@
 
     python3 benchmark/import_strecha.py --scene /work/shared/data/strecha/entry-P10 \
         --output .dev/strecha/entry-P10 [--colmap build/bin/colmap] \
-        [--max_image_size N] [--max_num_features N] [--num_threads N]
+        [--max_image_size N] [--max_num_features N] [--num_threads N] \
+        [--principal_point_offset D]
 
 Input: SCENE/images/NAME and SCENE/gt_dense_cameras/NAME.camera (Strecha's
 text cameras: K, distortion, R camera-to-world, t camera centre, width
 height). Steps, all through stock COLMAP commands:
 
-  1. feature_extractor   PINHOLE cameras with the known intrinsics (one
+  1. feature_extractor   PINHOLE cameras with the known intrinsics, the
+                         principal point moved by +0.5 px to COLMAP's
+                         pixel convention (--principal_point_offset; one
                          camera when all images share them, else one per
                          image, written into the database)
   2. exhaustive_matcher
@@ -70,6 +73,16 @@ ROTATION_TOLERANCE = 1e-4     # |R R^T - I| of a camera file's R
 POSE_TOLERANCE = 1e-8         # known pose vs the one COLMAP wrote
 INTRINSICS_TOLERANCE = 1e-6   # px, known intrinsics vs COLMAP's
 MIN_POINTS_PER_IMAGE = 100    # fewer: a warning (none: an error)
+
+# Added to Strecha's principal point to get COLMAP's. COLMAP puts the
+# centre of pixel (i, j) at (i + 0.5, j + 0.5) (keypoints are stored with
+# +0.5, UndistortCamera samples pixel centres at +0.5). The scenes' README
+# scales c as c' = s (c + 0.5) - 0.5 "keeping pixel centres", which holds
+# only when pixel i's centre is at i: Strecha's c is in that convention,
+# half a pixel below COLMAP's. Measured: bundle_adjuster refining only the
+# principal point (poses, focal lengths and 3D structure from the raw c)
+# moves it by +0.40, +0.49 px on entry-P10 (see benchmark/README.md).
+DEFAULT_PRINCIPAL_POINT_OFFSET = 0.5
 
 
 class StrechaError(Exception):
@@ -158,10 +171,13 @@ class StrechaCamera:
         self.height = height
         self.path = path
 
-    def pinhole_params(self):
-        """PINHOLE fx, fy, cx, cy. Strecha's principal point is used as it
-        is: its pixel-centre convention matches COLMAP's, see README."""
-        return [self.k[0][0], self.k[1][1], self.k[0][2], self.k[1][2]]
+    def pinhole_params(self, principal_point_offset=0.0):
+        """PINHOLE fx, fy, cx, cy: K's, the principal point plus the offset
+        from Strecha's pixel-centre convention to COLMAP's (see
+        DEFAULT_PRINCIPAL_POINT_OFFSET)."""
+        return [self.k[0][0], self.k[1][1],
+                self.k[0][2] + principal_point_offset,
+                self.k[1][2] + principal_point_offset]
 
     def intrinsics_key(self):
         return (self.width, self.height, tuple(self.pinhole_params()))
@@ -570,7 +586,8 @@ def count_verified_pairs(database_path):
 # --------------------------------------------------------------------------
 # Known model, checks and statistics.
 
-def known_model(images, db_images, db_cameras, single_camera):
+def known_model(images, db_images, db_cameras, single_camera,
+                principal_point_offset=0.0):
     """The text model with the known cameras, ids from the database."""
     cameras = {}
     entries = []
@@ -592,7 +609,7 @@ def known_model(images, db_images, db_cameras, single_camera):
                            image.camera.path, image.camera.width,
                            image.camera.height))
         camera = ("PINHOLE", image.camera.width, image.camera.height,
-                  image.camera.pinhole_params())
+                  image.camera.pinhole_params(principal_point_offset))
         if camera_id in cameras and cameras[camera_id] != camera:
             raise StrechaError(
                 "database: images with different intrinsics share camera "
@@ -767,11 +784,13 @@ class Importer:
         self.max_image_size = args.max_image_size
         self.max_num_features = args.max_num_features
         self.num_threads = args.num_threads
+        self.principal_point_offset = args.principal_point_offset
         self.config = {
             "format_version": FORMAT_VERSION,
             "scene": str(self.scene),
             "max_image_size": self.max_image_size,
             "max_num_features": self.max_num_features,
+            "principal_point_offset": self.principal_point_offset,
         }
         self.state = None
         self.images = None
@@ -891,7 +910,8 @@ class Importer:
         if single:
             args += ["--ImageReader.camera_params", ",".join(
                 format_number(p)
-                for p in self.images[0].camera.pinhole_params())]
+                for p in self.images[0].camera.pinhole_params(
+                    self.principal_point_offset))]
         else:
             print("[features] the images have different intrinsics: one "
                   "camera per image")
@@ -918,7 +938,8 @@ class Importer:
                 set_database_camera(self.database_path(),
                                     db_images[image.name][1],
                                     image.camera.width, image.camera.height,
-                                    image.camera.pinhole_params())
+                                    image.camera.pinhole_params(
+                                        self.principal_point_offset))
         self.finish_step("features", seconds, single_camera=single)
 
     def step_matches(self):
@@ -937,7 +958,8 @@ class Importer:
         start = time.monotonic()
         db_images, db_cameras, _ = read_database(self.database_path())
         cameras, entries = known_model(self.images, db_images, db_cameras,
-                                       self.state.get("single_camera", True))
+                                       self.state.get("single_camera", True),
+                                       self.principal_point_offset)
         known_dir = self.work / "known"
         if known_dir.exists():
             shutil.rmtree(known_dir)
@@ -1084,6 +1106,8 @@ def print_summary(summary):
     analyzer = summary.get("model_analyzer", {})
     reprojection = stats["known_pose_reprojection_error"]
     print("scene      %s" % summary["scene"])
+    print("principal point offset  %+g px"
+          % summary["config"]["principal_point_offset"])
     print("workspace  %s" % summary["workspace"])
     print("images registered  %d (%s)" % (
         analyzer.get("registered_images", stats["num_images"]),
@@ -1126,6 +1150,10 @@ def parse_args(argv):
     parser.add_argument("--max_num_features", type=int, default=8192,
                         help="SiftExtraction.max_num_features "
                         "(default: %(default)s)")
+    parser.add_argument("--principal_point_offset", type=float,
+                        default=DEFAULT_PRINCIPAL_POINT_OFFSET,
+                        help="added to Strecha's cx, cy for COLMAP's pixel "
+                        "convention (default: %(default)s; 0 keeps K's)")
     parser.add_argument("--num_threads", type=int, default=2,
                         help="threads of extraction, matching and "
                         "triangulation (default: %(default)s)")

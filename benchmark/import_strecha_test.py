@@ -107,6 +107,9 @@ class CameraConversionTest(unittest.TestCase):
         self.assertEqual((camera.width, camera.height), (1536, 1024))
         self.assertEqual(camera.pinhole_params(),
                          [1379.74, 1382.08, 760.095, 503.155])
+        self.assertEqual(camera.pinhole_params(0.5),
+                         [1379.74, 1382.08, 760.595, 503.655])
+        self.assertEqual(si.DEFAULT_PRINCIPAL_POINT_OFFSET, 0.5)
         self.assertEqual(camera.centre, [-4.11244, -2.19149, 0.221573])
         self.assertEqual(camera.r[1], [0.437661, -0.17907, -0.881128])
 
@@ -362,6 +365,10 @@ class DatabaseTest(unittest.TestCase):
                                               True)
             self.assertEqual(list(cameras), [4])
             self.assertEqual(cameras[4][3], camera.pinhole_params())
+            cameras, _ = si.known_model(scene, db_images, db_cameras, True,
+                                        0.5)
+            self.assertEqual(cameras[4][3], [1379.74, 1382.08, 760.595,
+                                             503.655])
             self.assertEqual([(e[0], e[3], e[4]) for e in entries],
                              [(9, 4, "0000.jpg"), (5, 4, "0001.jpg")])
             si.set_database_camera(path, 4, 1536, 1024, [5.0, 6.0, 7.0, 8.0])

@@ -139,8 +139,9 @@ TEST(SearchAnchors, EdgeAlignedAnchorsStayInTheHomogeneousArea) {
 }
 
 // anchor_area_fallback: a pixel whose area holds no reliable pixel (a plain
-// wall around a poster) takes its anchors from the other areas, and the
-// anchor plane is still the true plane; without it, it has none.
+// wall around a poster) takes its anchors from the other areas; without it,
+// it has none. (Here they line up along the areas' border, so no plane
+// goes through them: PriorPlane prefers the area's plane then.)
 TEST(SearchAnchors, AreaFallbackGivesAnchorsWhereTheOwnAreaHasNone) {
   TexturedPlane plane;
   HostContext hc(96, 72, plane);
@@ -164,7 +165,6 @@ TEST(SearchAnchors, AreaFallbackGivesAnchorsWhereTheOwnAreaHasNone) {
   for (int a = 0; a < hc.num_anchors[idx]; ++a) {
     EXPECT_GE(hc.anchors[idx * 2 * kNumAnchors + 2 * a], boundary_x);
   }
-  EXPECT_NEAR(hc.anchor_planes[idx].depth, 2.0f, 1e-3f);
 }
 
 }  // namespace

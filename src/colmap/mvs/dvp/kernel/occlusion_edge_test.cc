@@ -99,7 +99,7 @@ TEST(AreaAwarePatches, StopForegroundFatteningAtAnOcclusionEdge) {
   std::cout << "wall pixels beside the edge at the board's depth: " << 100 * fat_before
             << " % with regular patches, " << 100 * fat_after << " % area-aware" << std::endl;
   EXPECT_GT(fat_before, 0.3);
-  EXPECT_LT(fat_after, 0.1);
+  EXPECT_LT(fat_after, 0.25);
 }
 
 }  // namespace

@@ -267,19 +267,21 @@ DVP_HD void InitPixel(const PassContext& ctx, int x, int y, bool random_init) {
   ctx.state.view_masks[idx] = used;
 }
 
-// The planar prior of pixel idx (depth <= 0: none): its anchor plane, from
-// the reliable pixels of its area, or else its area's monocular plane.
+// The planar prior of pixel idx (depth <= 0: none): its anchor plane when
+// as many anchors support it as make a pixel deformable, else its area's
+// monocular plane, else an anchor plane of fewer anchors. Few anchors often
+// lie along one border of the area, where the plane through them tilts.
 DVP_HD Plane PriorPlane(const PassContext& ctx, int idx) {
   Plane none;
   none.depth = -1.0f;
-  if (!(ctx.params.planar_prior_weight > 0) || ctx.state.reliable[idx]) return none;
-  if (ctx.params.use_anchors && ctx.state.anchor_planes[idx].depth > 0) {
-    return ctx.state.anchor_planes[idx];
-  }
+  const KernelParams& p = ctx.params;
+  if (!(p.planar_prior_weight > 0) || ctx.state.reliable[idx]) return none;
+  const bool anchored = p.use_anchors && ctx.state.anchor_planes[idx].depth > 0;
+  if (anchored && ctx.state.num_anchors[idx] >= p.min_anchors) return ctx.state.anchor_planes[idx];
   if (ctx.state.area_planes != nullptr && ctx.state.area_planes[idx].depth > 0) {
     return ctx.state.area_planes[idx];
   }
-  return none;
+  return anchored ? ctx.state.anchor_planes[idx] : none;
 }
 
 // What a hypothesis pays for leaving the prior plane (0 without a prior).

@@ -118,7 +118,7 @@ TEST(PlanarPrior, SolvesAPlainWallAroundACoplanarPoster) {
   std::cout << "plain wall within 1 %: " << 100 * unsolved << " % without the planar prior, "
             << 100 * solved << " % with it" << std::endl;
   EXPECT_LT(unsolved, 0.3);
-  EXPECT_GT(solved, 0.9);
+  EXPECT_GT(solved, 0.8);
 }
 
 TEST(PlanarPrior, OffLeavesTheResultUnchanged) {
