@@ -38,6 +38,7 @@ import json
 import math
 import os
 import shutil
+import signal
 import sqlite3
 import struct
 import subprocess
@@ -809,9 +810,8 @@ class Importer:
         return ", ".join("%s=%s" % (k, config.get(k)) for k in sorted(
             set(config) | set(self.config)))
 
-    def prepare(self):
-        """Returns the finished summary when OUT is complete, else None
-        after setting up OUT.tmp (fresh or resumed)."""
+    def finished_summary(self):
+        """The summary when OUT is complete, None when there is no OUT."""
         if self.output.exists():
             summary_path = self.output / SUMMARY_FILE
             if not summary_path.is_file():
@@ -828,6 +828,10 @@ class Importer:
                         self.describe_config(summary.get("config", {})),
                         self.describe_config(self.config)))
             return summary
+        return None
+
+    def prepare_work(self):
+        """Sets up OUT.tmp, fresh or resumed."""
         if self.state_path().is_file():
             self.state = json.loads(self.state_path().read_text())
             if self.state.get("config") != self.config:
@@ -847,10 +851,9 @@ class Importer:
                     "%s exists without %s; remove it (it is a leftover "
                     "work directory)" % (self.work, STATE_FILE))
             self.work.mkdir(parents=True)
-            self.state = {"config": self.config, "done": {}, "ids": {}}
+            self.state = {"config": self.config, "done": {}}
             self.save_state()
         (self.work / "logs").mkdir(exist_ok=True)
-        return None
 
     def check_colmap(self):
         if not (self.colmap.is_file() and os.access(self.colmap, os.X_OK)):
@@ -867,12 +870,24 @@ class Importer:
             log.flush()
             start = time.monotonic()
             try:
-                returncode = subprocess.run(
+                process = subprocess.Popen(
                     argv, stdout=log, stderr=subprocess.STDOUT,
-                    stdin=subprocess.DEVNULL).returncode
+                    stdin=subprocess.DEVNULL)
             except OSError as error:
                 raise StrechaError("cannot run %s: %s; pass --colmap PATH"
                                    % (self.colmap, error))
+            try:
+                returncode = process.wait()
+            except BaseException:
+                # Interrupted (Ctrl-C, SIGTERM): take colmap down too, so
+                # that a resumed run does not race with it.
+                process.terminate()
+                try:
+                    process.wait(timeout=10)
+                except subprocess.TimeoutExpired:
+                    process.kill()
+                    process.wait()
+                raise
             seconds = time.monotonic() - start
         if returncode != 0:
             tail = log_path.read_text(errors="replace").splitlines()[-15:]
@@ -1070,14 +1085,14 @@ class Importer:
     # -- the whole run
 
     def run(self):
-        summary = self.prepare()
+        summary = self.finished_summary()
         if summary is not None:
             print("%s is complete (remove it to redo it)" % self.output)
             return summary
+        # Input and colmap are checked before anything is written.
         self.images = load_scene(self.scene)
-        todo = [s for s in self.STEPS if s not in self.state["done"]]
-        if any(step != "known_model" for step in todo):
-            self.check_colmap()
+        self.check_colmap()
+        self.prepare_work()
         for step in self.STEPS:
             if step in self.state["done"]:
                 continue
@@ -1165,8 +1180,13 @@ def parse_args(argv):
     return args
 
 
+def _exit_on_sigterm(signum, _frame):
+    raise SystemExit(128 + signum)
+
+
 def main(argv=None):
     args = parse_args(sys.argv[1:] if argv is None else argv)
+    signal.signal(signal.SIGTERM, _exit_on_sigterm)
     try:
         summary = Importer(args).run()
     except StrechaError as error:
