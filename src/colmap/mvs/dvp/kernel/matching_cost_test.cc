@@ -79,16 +79,16 @@ TEST(GatherRefPatch, LabelsConfineThePatchToItsArea) {
     }
   const ImageView ref{data.data(), w, h};
   RefPatch patch;
-  GatherRefPatch(ref, 10, 10, 5, 1, 0.2f, 5.0f, &patch);
+  GatherRefPatch(ref, 9, 10, 5, 2, 0.2f, 5.0f, &patch);
   EXPECT_TRUE(patch.valid);  // borrows the texture across the edge
-  GatherRefPatch(ref, 10, 10, 5, 1, 0.2f, 5.0f, &patch, labels.data(), 0.0f);
+  GatherRefPatch(ref, 9, 10, 5, 2, 0.2f, 5.0f, &patch, labels.data(), 0.0f);
   EXPECT_FALSE(patch.valid);
   // The textured side's boundary column as no area: it counts again.
   for (int y = 0; y < h; ++y) labels[y * w + 7] = -1.0f;
-  GatherRefPatch(ref, 10, 10, 5, 1, 0.2f, 5.0f, &patch, labels.data(), 0.0f);
+  GatherRefPatch(ref, 9, 10, 5, 2, 0.2f, 5.0f, &patch, labels.data(), 0.0f);
   EXPECT_TRUE(patch.valid);
   // A boundary pixel (label -1) is confined to nothing.
-  GatherRefPatch(ref, 10, 10, 5, 1, 0.2f, 5.0f, &patch, labels.data(), -1.0f);
+  GatherRefPatch(ref, 9, 10, 5, 2, 0.2f, 5.0f, &patch, labels.data(), -1.0f);
   EXPECT_TRUE(patch.valid);
 }
 
