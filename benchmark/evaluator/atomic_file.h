@@ -1,4 +1,5 @@
-// Every output goes to `<path>.tmp` first and is renamed over `path`, so a
+// Every output goes to `<path>.tmp` first and is renamed over `path`
+// (colmap_dvp_util's WriteAtomically, which also creates the folder), so a
 // crash or a full disk never leaves a half-written result that looks valid.
 #pragma once
 

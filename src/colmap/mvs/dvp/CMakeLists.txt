@@ -1,3 +1,5 @@
-# The DVP-MVS module: priors/ (CPU) and kernel/ (CUDA and CPU backends).
+# The DVP-MVS module: util/ (file helpers), priors/ (CPU) and kernel/ (CUDA
+# and CPU backends).
+add_subdirectory(util)
 add_subdirectory(priors)
 add_subdirectory(kernel)

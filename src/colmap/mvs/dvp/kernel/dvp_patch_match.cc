@@ -16,9 +16,10 @@
 #include "colmap/mvs/dvp/kernel/problem_config.h"
 #include "colmap/mvs/dvp/kernel/work_queue.h"
 #include "colmap/mvs/dvp/priors/prior_io.h"
+#include "colmap/mvs/dvp/util/atomic_file.h"
+#include "colmap/mvs/dvp/util/gray_image.h"
 #include "colmap/mvs/mat.h"
 #include "colmap/mvs/model.h"
-#include "colmap/sensor/bitmap.h"
 #include "colmap/util/logging.h"
 #include "colmap/util/misc.h"
 #include "colmap/util/string.h"
@@ -75,25 +76,17 @@ Rigid Compose(const Rigid& b_from_a, const Rigid& a_from_c) {
   return r;
 }
 
-HostImage ReadGrayImage(const std::string& path, int width, int height) {
-  if (!ExistsFile(path)) {
-    throw std::runtime_error("Image " + path +
-                             " is missing; the workspace's images/ must hold every image of "
-                             "sparse/ (run colmap image_undistorter again).");
-  }
-  Bitmap bitmap;
-  if (!bitmap.Read(path, /*as_rgb=*/false)) {
-    throw std::runtime_error("Cannot decode image " + path + "; replace the corrupt file.");
-  }
-  if (bitmap.Width() != width || bitmap.Height() != height) {
-    bitmap.Rescale(width, height);
-  }
-  const std::vector<uint8_t> bytes = bitmap.ConvertToRowMajorArray();
+// A workspace image at the working size, gray levels 0..1.
+HostImage ReadWorkingImage(const std::string& path, int width, int height) {
+  const Grid<uint8_t> bytes = ReadGrayImage(
+      path, width, height,
+      "The workspace's images/ must hold every image of sparse/ (run colmap "
+      "image_undistorter again).");
   HostImage image;
   image.width = width;
   image.height = height;
-  image.data.resize(bytes.size());
-  for (size_t i = 0; i < bytes.size(); ++i) image.data[i] = bytes[i] / 255.0f;
+  image.data.resize(bytes.data.size());
+  for (size_t i = 0; i < bytes.data.size(); ++i) image.data[i] = bytes.data[i] / 255.0f;
   return image;
 }
 
@@ -148,14 +141,10 @@ HostImage ReadPriorMap(const std::string& path, bool labels, int orig_width, int
 }
 
 void WriteMatAtomically(const Mat<float>& mat, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  mat.Write(tmp);
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp);
-    throw std::runtime_error("Cannot write " + path + ": " + ec.message());
-  }
+  WriteAtomically(path, [&mat](const std::string& tmp) {
+    mat.Write(tmp);
+    return true;
+  });
 }
 
 void WriteOutputs(const std::string& depth_path, const std::string& normal_path, int width,
@@ -363,7 +352,7 @@ DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
     v.world_to_cam = RigidFromColmap(image.GetR(), image.GetT());
     const int w = static_cast<int>(image.GetWidth()), h = static_cast<int>(image.GetHeight());
     ImageScale s0;
-    s0.gray = ReadGrayImage(image.GetPath(), w, h);
+    s0.gray = ReadWorkingImage(image.GetPath(), w, h);
     s0.K = Intrinsics{image.GetK()[0], image.GetK()[4], image.GetK()[2], image.GetK()[5]};
     v.scales.push_back(std::move(s0));
     for (int s = 1; s < num_scales; ++s) {

@@ -1,7 +1,6 @@
 # The depth-edge aligned prior (CPU). Knows nothing of the kernel; the kernel
 # reads its files through prior_io.h.
 add_library(colmap_dvp_priors STATIC
-  grid.h
   prior_options.h prior_options.cc
   mono_depth.h mono_depth.cc
   edges.h edges.cc
@@ -13,7 +12,7 @@ add_library(colmap_dvp_priors STATIC
   prior_scoring.h prior_scoring.cc)
 target_include_directories(colmap_dvp_priors PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(colmap_dvp_priors PUBLIC
-  colmap_util colmap_math colmap_geometry colmap_sensor colmap_scene colmap_mvs)
+  colmap_dvp_util colmap_util colmap_math colmap_geometry colmap_sensor colmap_scene colmap_mvs)
 
 add_executable(dvp_score_priors score_priors_main.cc)
 target_link_libraries(dvp_score_priors PRIVATE colmap_dvp_priors)

@@ -2,7 +2,7 @@
 // leave: the connected areas of non-edge pixels.
 #pragma once
 
-#include "colmap/mvs/dvp/priors/grid.h"
+#include "colmap/mvs/dvp/util/grid.h"
 
 #include <cstdint>
 #include <vector>

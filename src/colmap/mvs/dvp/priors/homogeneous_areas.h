@@ -30,7 +30,7 @@
 //   stay boundary.
 #pragma once
 
-#include "colmap/mvs/dvp/priors/grid.h"
+#include "colmap/mvs/dvp/util/grid.h"
 #include "colmap/mvs/dvp/priors/prior_options.h"
 #include "colmap/mvs/dvp/priors/region_planes.h"
 

@@ -1,6 +1,7 @@
 #include "colmap/mvs/dvp/priors/mono_depth.h"
 
 #include "colmap/mvs/dvp/priors/prior_io.h"
+#include "colmap/mvs/dvp/util/atomic_file.h"
 #include "colmap/util/endian.h"
 #include "colmap/util/logging.h"
 

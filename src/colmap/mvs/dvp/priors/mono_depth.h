@@ -7,7 +7,7 @@
 // marking pixels that have none.
 #pragma once
 
-#include "colmap/mvs/dvp/priors/grid.h"
+#include "colmap/mvs/dvp/util/grid.h"
 
 #include <string>
 #include <vector>

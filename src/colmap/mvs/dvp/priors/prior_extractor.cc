@@ -2,8 +2,8 @@
 
 #include "colmap/mvs/dvp/priors/edges.h"
 #include "colmap/mvs/dvp/priors/prior_io.h"
+#include "colmap/mvs/dvp/util/gray_image.h"
 #include "colmap/scene/reconstruction.h"
-#include "colmap/sensor/bitmap.h"
 #include "colmap/util/logging.h"
 #include "colmap/util/threading.h"
 #include "colmap/util/timer.h"
@@ -35,17 +35,12 @@ std::string Percent(double fraction) {
   return out.str();
 }
 
-Grid<float> ReadGrayImage(const std::string& path) {
-  Bitmap bitmap;
-  THROW_CHECK(bitmap.Read(path, /*as_rgb=*/false))
-      << "Cannot read image " << path
-      << ": missing or not an image. The workspace's images/ folder must hold "
-         "every image of sparse/.";
-  Grid<float> gray(bitmap.Width(), bitmap.Height());
-  for (int y = 0; y < gray.height; ++y) {
-    const uint8_t* line = bitmap.GetScanline(y);
-    for (int x = 0; x < gray.width; ++x) gray(x, y) = line[x];
-  }
+// The image as the prior's steps take it: gray levels 0..255.
+Grid<float> ReadGrayLevels(const std::string& path) {
+  const Grid<uint8_t> bytes = ReadGrayImage(
+      path, "The workspace's images/ folder must hold every image of sparse/.");
+  Grid<float> gray(bytes.width, bytes.height);
+  std::copy(bytes.data.begin(), bytes.data.end(), gray.data.begin());
   return gray;
 }
 
@@ -75,7 +70,7 @@ ImagePriorInput LoadImageInput(const Workspace& workspace,
   const Camera& camera = reconstruction.Camera(image.CameraId());
   const std::string image_path =
       (fs::path(workspace.images_dir) / image.Name()).string();
-  input.gray = ReadGrayImage(image_path);
+  input.gray = ReadGrayLevels(image_path);
   THROW_CHECK(input.gray.width == static_cast<int>(camera.width) &&
               input.gray.height == static_cast<int>(camera.height))
       << "Image " << image_path << " is " << input.gray.width << "x"

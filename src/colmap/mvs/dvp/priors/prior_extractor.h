@@ -4,7 +4,7 @@
 // <workspace>/stereo/dvp_priors/ (formats in prior_io.h).
 #pragma once
 
-#include "colmap/mvs/dvp/priors/grid.h"
+#include "colmap/mvs/dvp/util/grid.h"
 #include "colmap/mvs/dvp/priors/homogeneous_areas.h"
 #include "colmap/mvs/dvp/priors/mono_depth.h"
 #include "colmap/mvs/dvp/priors/prior_options.h"

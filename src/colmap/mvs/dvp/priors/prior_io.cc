@@ -1,5 +1,7 @@
 #include "colmap/mvs/dvp/priors/prior_io.h"
 
+#include "colmap/mvs/dvp/util/atomic_file.h"
+#include "colmap/mvs/dvp/util/gray_image.h"
 #include "colmap/sensor/bitmap.h"
 #include "colmap/util/endian.h"
 #include "colmap/util/logging.h"
@@ -110,36 +112,6 @@ std::string OutputPath(const std::string& priors_dir,
 
 }  // namespace
 
-void WriteAtomically(const std::string& path,
-                     const std::function<bool(const std::string&)>& write) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  std::error_code error;
-  if (target.has_parent_path()) {
-    fs::create_directories(target.parent_path(), error);
-    THROW_CHECK(!error) << "Cannot create the folder of " << path << ": "
-                        << error.message();
-  }
-  const std::string tmp_path = path + ".tmp";
-  bool ok = false;
-  try {
-    ok = write(tmp_path);
-  } catch (...) {
-    fs::remove(tmp_path, error);
-    throw;
-  }
-  if (ok) {
-    fs::rename(tmp_path, target, error);
-    ok = !error;
-  }
-  if (!ok) {
-    fs::remove(tmp_path, error);
-    THROW_CHECK(false) << "Cannot write " << path
-                       << ": check that the folder is writable and the disk "
-                          "is not full.";
-  }
-}
-
 Grid<float> ReadFloatMat(const std::string& path) {
   return ParseMat(path, "COLMAP Mat file");
 }
@@ -182,15 +154,7 @@ void WriteLabelMap(const std::string& path, const LabelMap& labels) {
 }
 
 Grid<uint8_t> ReadGrayPng(const std::string& path) {
-  Bitmap bitmap;
-  THROW_CHECK(bitmap.Read(path, /*as_rgb=*/false))
-      << "Cannot read image " << path << ": missing or not an image file.";
-  Grid<uint8_t> image(bitmap.Width(), bitmap.Height());
-  for (int y = 0; y < image.height; ++y) {
-    const uint8_t* line = bitmap.GetScanline(y);
-    std::copy(line, line + image.width, &image(0, y));
-  }
-  return image;
+  return ReadGrayImage(path);
 }
 
 void WriteGrayPng(const std::string& path, const Grid<uint8_t>& image) {

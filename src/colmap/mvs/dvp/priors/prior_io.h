@@ -34,15 +34,14 @@
 //                             the image), and `inverse_depth` (grayscale,
 //                             near = bright). edges.png is the edge preview.
 //
-// Every file is written to `<path>.tmp` and renamed, so a reader never sees
-// a half-written file. An image is finished when its three non-preview
-// files exist.
+// Every file is written to `<path>.tmp` and renamed (util/atomic_file.h), so
+// a reader never sees a half-written file. An image is finished when its
+// three non-preview files exist.
 #pragma once
 
-#include "colmap/mvs/dvp/priors/grid.h"
+#include "colmap/mvs/dvp/util/grid.h"
 
 #include <cstdint>
-#include <functional>
 #include <string>
 
 namespace colmap {
@@ -95,12 +94,6 @@ std::string PreviewPath(const std::string& priors_dir,
 // True when the label map, edge map and depth of the image all exist.
 bool PriorOutputsExist(const std::string& priors_dir,
                        const std::string& image_name);
-
-// Writes via `<path>.tmp` + rename, creating missing parent folders. `write`
-// receives the temporary path and returns false (or throws) on failure; then
-// the temporary file is removed and std::invalid_argument names `path`.
-void WriteAtomically(const std::string& path,
-                     const std::function<bool(const std::string&)>& write);
 
 }  // namespace dvp
 }  // namespace mvs

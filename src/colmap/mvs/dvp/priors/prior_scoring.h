@@ -4,7 +4,7 @@
 // equals `no_surface_id` are ignored.
 #pragma once
 
-#include "colmap/mvs/dvp/priors/grid.h"
+#include "colmap/mvs/dvp/util/grid.h"
 #include "colmap/mvs/dvp/priors/prior_io.h"
 
 #include <string>

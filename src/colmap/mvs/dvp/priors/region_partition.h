@@ -5,7 +5,7 @@
 // shows no second plane to split off.
 #pragma once
 
-#include "colmap/mvs/dvp/priors/grid.h"
+#include "colmap/mvs/dvp/util/grid.h"
 #include "colmap/mvs/dvp/priors/region_planes.h"
 
 #include <cstdint>

@@ -33,7 +33,7 @@
 //   depth step still does. On an exactly planar map this changes nothing.
 #pragma once
 
-#include "colmap/mvs/dvp/priors/grid.h"
+#include "colmap/mvs/dvp/util/grid.h"
 
 #include <cstdint>
 #include <vector>

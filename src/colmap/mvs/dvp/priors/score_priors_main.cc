@@ -15,6 +15,7 @@
 // image could be scored.
 #include "colmap/mvs/dvp/priors/prior_io.h"
 #include "colmap/mvs/dvp/priors/prior_scoring.h"
+#include "colmap/mvs/dvp/util/atomic_file.h"
 
 #include <algorithm>
 #include <cstdio>

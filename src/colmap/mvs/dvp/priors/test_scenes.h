@@ -2,7 +2,7 @@
 // and a complete dense workspace built from them.
 #pragma once
 
-#include "colmap/mvs/dvp/priors/grid.h"
+#include "colmap/mvs/dvp/util/grid.h"
 #include "colmap/mvs/dvp/priors/region_planes.h"
 
 #include <functional>

@@ -1,4 +1,5 @@
-// A dense row-major 2D array, the one in-memory image type of the priors.
+// A dense row-major 2D array, the one in-memory image type of the priors and
+// of the shared file helpers.
 #pragma once
 
 #include <cstddef>

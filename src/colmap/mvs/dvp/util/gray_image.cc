@@ -1,0 +1,49 @@
+#include "colmap/mvs/dvp/util/gray_image.h"
+
+#include <algorithm>
+
+#include "colmap/sensor/bitmap.h"
+#include "colmap/util/logging.h"
+#include "colmap/util/misc.h"
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+namespace {
+
+Bitmap ReadBitmap(const std::string& path, const std::string& hint) {
+  THROW_CHECK(ExistsFile(path)) << "Image " << path << " is missing. " << hint;
+  Bitmap bitmap;
+  THROW_CHECK(bitmap.Read(path, /*as_rgb=*/false))
+      << "Cannot decode image " << path << ": not an image file, or a corrupt one. "
+      << hint;
+  return bitmap;
+}
+
+Grid<uint8_t> ToGrid(const Bitmap& bitmap) {
+  Grid<uint8_t> image(bitmap.Width(), bitmap.Height());
+  for (int y = 0; y < image.height; ++y) {
+    const uint8_t* line = bitmap.GetScanline(y);
+    std::copy(line, line + image.width, &image(0, y));
+  }
+  return image;
+}
+
+}  // namespace
+
+Grid<uint8_t> ReadGrayImage(const std::string& path, const std::string& hint) {
+  return ToGrid(ReadBitmap(path, hint));
+}
+
+Grid<uint8_t> ReadGrayImage(const std::string& path, int width, int height,
+                            const std::string& hint) {
+  Bitmap bitmap = ReadBitmap(path, hint);
+  if (bitmap.Width() != width || bitmap.Height() != height) {
+    bitmap.Rescale(width, height);
+  }
+  return ToGrid(bitmap);
+}
+
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap

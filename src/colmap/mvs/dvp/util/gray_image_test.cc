@@ -1,0 +1,76 @@
+#include "colmap/mvs/dvp/util/gray_image.h"
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+#include "colmap/sensor/bitmap.h"
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path NewDir(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("dvp_gray_image_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// A 4x3 gray ramp: the value at (x, y) is 20 * (y * 4 + x).
+std::string WriteRamp(const fs::path& dir) {
+  Bitmap bitmap;
+  bitmap.Allocate(4, 3, /*as_rgb=*/false);
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 4; ++x) bitmap.SetPixel(x, y, BitmapColor<uint8_t>(20 * (y * 4 + x)));
+  const std::string path = (dir / "ramp.png").string();
+  EXPECT_TRUE(bitmap.Write(path));
+  return path;
+}
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(GrayImage, ReadsRowMajorTopRowFirst) {
+  const Grid<uint8_t> image = ReadGrayImage(WriteRamp(NewDir("ramp")));
+  ASSERT_EQ(image.width, 4);
+  ASSERT_EQ(image.height, 3);
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 4; ++x) EXPECT_EQ(image(x, y), 20 * (y * 4 + x)) << x << "," << y;
+}
+
+TEST(GrayImage, ResizesOnlyWhenTheSizeDiffers) {
+  const std::string path = WriteRamp(NewDir("resize"));
+  EXPECT_EQ(ReadGrayImage(path, 4, 3).data, ReadGrayImage(path).data);
+  const Grid<uint8_t> half = ReadGrayImage(path, 2, 2);
+  EXPECT_EQ(half.width, 2);
+  EXPECT_EQ(half.height, 2);
+}
+
+TEST(GrayImage, MissingAndCorruptFilesAreNamedWithTheHint) {
+  const fs::path dir = NewDir("bad");
+  const std::string missing = (dir / "none.png").string();
+  const std::string error = ErrorOf([&] { ReadGrayImage(missing, "Run the undistorter."); });
+  EXPECT_NE(error.find(missing + " is missing"), std::string::npos) << error;
+  EXPECT_NE(error.find("Run the undistorter."), std::string::npos) << error;
+  const std::string corrupt = (dir / "junk.png").string();
+  std::ofstream(corrupt) << "not a png";
+  EXPECT_NE(ErrorOf([&] { ReadGrayImage(corrupt); }).find(corrupt), std::string::npos);
+}
+
+}  // namespace
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap
