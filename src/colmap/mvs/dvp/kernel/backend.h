@@ -36,7 +36,6 @@ struct PassProblem {
   const std::vector<Plane>* init_planes = nullptr;
   bool random_init = true;
   KernelParams params;
-  int num_iterations = 3;
 };
 
 struct PassResult {

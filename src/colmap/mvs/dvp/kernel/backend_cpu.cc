@@ -142,7 +142,7 @@ class CpuBackend : public Backend {
   std::string Name() const override { return "cpu"; }
   PassResult RunPass(const PassProblem& problem) override {
     CpuExecutor exec(problem, num_threads_);
-    RunPassSchedule(&exec, problem.params, problem.random_init, problem.num_iterations);
+    RunPassSchedule(&exec, problem.params, problem.random_init);
     return exec.TakeResult();
   }
 

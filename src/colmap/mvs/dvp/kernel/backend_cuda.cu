@@ -258,7 +258,7 @@ class CudaBackend : public Backend {
     Check(cudaSetDevice(gpu_index_), "cudaSetDevice");
     try {
       CudaExecutor exec(problem);
-      RunPassSchedule(&exec, problem.params, problem.random_init, problem.num_iterations);
+      RunPassSchedule(&exec, problem.params, problem.random_init);
       return exec.TakeResult();
     } catch (const CudaOutOfMemory& e) {
       std::ostringstream msg;

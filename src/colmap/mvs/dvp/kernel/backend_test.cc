@@ -39,7 +39,7 @@ struct Scene {
     problem.params.depth_min = 1.0f;
     problem.params.depth_max = 4.0f;
     problem.params.anchor_max_radius = 40;
-    problem.num_iterations = 4;
+    problem.params.num_iterations = 4;
   }
   // Fraction of pixels (10 px from the border) within 1% of the truth.
   double FractionCorrect(const std::vector<Plane>& planes) const {
@@ -73,7 +73,7 @@ TEST(CpuBackend, RecoversASlantedPlaneFromRandomInit) {
 
 TEST(CpuBackend, SameSeedSameResultDifferentSeedDifferentStart) {
   Scene scene;
-  scene.problem.num_iterations = 1;
+  scene.problem.params.num_iterations = 1;
   auto backend = CreateCpuBackend(2);
   const PassResult a = backend->RunPass(scene.problem);
   const PassResult b = backend->RunPass(scene.problem);

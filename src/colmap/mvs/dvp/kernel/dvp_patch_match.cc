@@ -189,8 +189,7 @@ std::vector<int> ParseGpuIndices(const std::string& spec, int num_devices) {
 
 struct ProblemState {
   std::vector<Plane> planes;  // latest pass at the current scale
-  std::vector<float> depth;   // unfiltered depth of the latest pass (source depth)
-  HostImage depth_image;
+  HostImage depth_image;      // unfiltered depth of the latest pass (source depth)
 };
 
 }  // namespace
@@ -330,7 +329,7 @@ DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
 
   const std::string prior_path =
       options.prior_path.empty() ? JoinPaths(stereo_path, "dvp_priors") : options.prior_path;
-  const bool want_labels = options.use_anchors && options.edge_aligned_anchors;
+  const bool want_labels = options.kernel.use_anchors && options.kernel.edge_aligned_anchors;
   const bool have_priors = ExistsDir(prior_path);
   if ((want_labels || options.init_from_prior_depth) && !have_priors) {
     if (options.init_from_prior_depth) {
@@ -446,10 +445,10 @@ DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
           KernelParams params = options.ToKernelParams();
           params.pass_index = pass_index;
           params.geometric = geometric;
-          float dmin = depth_ranges[prob.ref_image_idx].first;
-          float dmax = depth_ranges[prob.ref_image_idx].second;
-          if (options.depth_min > 0) dmin = static_cast<float>(options.depth_min);
-          if (options.depth_max > 0) dmax = static_cast<float>(options.depth_max);
+          const float dmin =
+              params.depth_min > 0 ? params.depth_min : depth_ranges[prob.ref_image_idx].first;
+          const float dmax =
+              params.depth_max > 0 ? params.depth_max : depth_ranges[prob.ref_image_idx].second;
           if (!(dmin > 0 && dmax > dmin)) {
             throw std::runtime_error(
                 "Image " + ref.name +
@@ -458,9 +457,9 @@ DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
           }
           params.depth_min = dmin;
           params.depth_max = dmax;
-          params.anchor_max_radius = options.anchor_max_radius > 0
-                                         ? options.anchor_max_radius
-                                         : std::max(rs.gray.width, rs.gray.height) / 2;
+          if (params.anchor_max_radius <= 0) {
+            params.anchor_max_radius = std::max(rs.gray.width, rs.gray.height) / 2;
+          }
           std::vector<Plane> init;
           ProblemState& st = state[i];
           if (geometric) {
@@ -482,7 +481,6 @@ DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
           }
           pp.init_planes = &init;
           pp.params = params;
-          pp.num_iterations = options.num_iterations;
           PassResult result = backends[w]->RunPass(pp);
           st.planes = std::move(result.planes);
           st.depth_image.width = rs.gray.width;

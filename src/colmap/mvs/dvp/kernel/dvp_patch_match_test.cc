@@ -87,9 +87,9 @@ class DvpPatchMatchTest : public ::testing::Test {
     }
     rec.WriteBinary((root_ / "sparse").string());
     options_.backend = "cpu";
-    options_.num_iterations = 2;
+    options_.kernel.num_iterations = 2;
     options_.num_geom_passes = 1;
-    options_.anchor_max_radius = 30;
+    options_.kernel.anchor_max_radius = 30;
   }
   void TearDown() override { fs::remove_all(root_); }
 
@@ -211,12 +211,12 @@ TEST_F(DvpPatchMatchTest, UnknownImageInConfigIsNamed) {
 }
 
 TEST_F(DvpPatchMatchTest, InvalidOptionsAreRejectedWithTheirName) {
-  options_.lambda = 1.5;
+  options_.kernel.lambda = 1.5;
   EXPECT_NE(RunAndCatch().find("DvpPatchMatchStereo.lambda"), std::string::npos);
-  options_.lambda = 0.25;
-  options_.anchor_outside_source = 3;
+  options_.kernel.lambda = 0.25;
+  options_.kernel.anchor_outside_source = 3;
   EXPECT_NE(RunAndCatch().find("DvpPatchMatchStereo.anchor_outside_source"), std::string::npos);
-  options_.anchor_outside_source = 0;
+  options_.kernel.anchor_outside_source = 0;
   options_.backend = "gpu";
   EXPECT_NE(RunAndCatch().find("DvpPatchMatchStereo.backend"), std::string::npos);
 }

@@ -60,29 +60,45 @@ enum AnchorOutsideSource : int {
                                     // the update, decided by the current plane
 };
 
+// The refinement's normal perturbation at iteration 0, in the degrees of
+// the option normal_perturbation_deg (DvpPatchMatchOptions converts it).
+constexpr float kNormalPerturbationDeg = 15.0f;
+
+// Every parameter of a pass and its default, the single home of both: the
+// command's --DvpPatchMatchStereo.<name> options bind to these fields
+// (names in brackets where the option's name differs).
 struct KernelParams {
-  uint32_t seed = 0;
+  // Set per pass by the controller, not options.
   int pass_index = 0;  // distinct per pass, for the random streams
   int iteration = 0;   // iteration within the pass
   int color = 0;       // red-black checkerboard colour being updated
+  bool geometric = false;
 
-  float depth_min = 0.1f;
-  float depth_max = 100.0f;
+  uint32_t seed = 0;
+  int num_iterations = 3;  // per pass
 
-  // Patches: 11x11; regular pixels sample every other row and column.
-  int patch_radius = 5;
-  int patch_step = 2;
+  // Depth range; <= 0: from the sparse points, as COLMAP computes it (the
+  // controller fills in the range per problem).
+  float depth_min = -1.0f;
+  float depth_max = -1.0f;
+
+  // Matching cost: 1 - bilateral-weighted NCC on 11x11 patches; regular
+  // pixels sample every other row and column.
+  int patch_radius = 5;  // [window_radius]
+  int patch_step = 2;    // [window_step]
   float sigma_color = 0.2f;
   float sigma_spatial = 5.0f;
 
   // Deformable PatchMatch.
   bool use_anchors = true;
-  bool edge_aligned_anchors = true;
-  int centre_patch_step = 5;
-  int anchor_patch_step = 2;
+  bool edge_aligned_anchors = true;  // S' = anchors inside p's homogeneous area
+  int centre_patch_step = 5;         // paper: centre B_p sampled every 5 px
+  int anchor_patch_step = 2;         // paper: anchor B_s sampled every 2 px
   float lambda = 0.25f;
   int min_anchors = 4;
-  int anchor_max_radius = 160;
+  // px at the current scale; <= 0: half the long side (the controller
+  // fills it in per scale).
+  int anchor_max_radius = -1;
   // What an anchor patch costs in a view where the plane warps it out of
   // the source image (the paper does not say): see AnchorOutsideSource.
   int anchor_outside_source = 0;
@@ -97,17 +113,17 @@ struct KernelParams {
   // View selection (ACMMP-style).
   float good_cost_base = 0.8f;
   float bad_cost = 1.2f;
-  int num_iterations = 3;
 
   // Refinement.
-  float depth_perturbation = 0.02f;     // relative
-  float normal_perturbation = 0.3f;     // radians, at iteration 0
+  float depth_perturbation = 0.02f;  // relative; epipolar intervals replace it
+  // Radians at iteration 0 [normal_perturbation_deg, in degrees].
+  float normal_perturbation = kNormalPerturbationDeg * (kPi / 180.0f);
 
   // Cross-view prior: visibility restoration by round-trip reprojection
   // (epsilon px) and per-view anchor sets S''_ij.
   bool visibility_restoration = true;
   bool visibility_aware_anchors = true;
-  float restoration_max_error = 2.0f;
+  float restoration_max_error = 2.0f;  // epsilon
 
   // Geometry-driven propagation and refinement.
   bool normal_aggregation_propagation = true;
@@ -117,16 +133,15 @@ struct KernelParams {
   float interval_beta = 4.0f;
   int interval_mu = 3;
 
-  // Geometric consistency.
-  bool geometric = false;
-  float geom_weight = 0.2f;
-  float geom_max_error = 3.0f;
+  // Geometric consistency: cost + geom_weight * min(error, geom_max_error).
+  float geom_weight = 0.2f;     // [geom_consistency_regularizer]
+  float geom_max_error = 3.0f;  // [geom_consistency_max_cost]
 
   // Final filter.
   float filter_max_cost = 0.8f;
-  float filter_max_reproj_error = 1.0f;
+  float filter_max_reproj_error = 1.0f;  // [filter_geom_consistency_max_error]
   float filter_max_rel_depth_diff = 0.01f;
-  int filter_min_consistent_views = 1;
+  int filter_min_consistent_views = 1;   // [filter_min_num_consistent]
 };
 
 struct PassContext {

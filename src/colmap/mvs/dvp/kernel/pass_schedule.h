@@ -10,13 +10,13 @@ namespace mvs {
 namespace dvp {
 
 template <class Executor>
-void RunPassSchedule(Executor* exec, KernelParams params, bool random_init, int num_iterations) {
+void RunPassSchedule(Executor* exec, KernelParams params, bool random_init) {
   params.iteration = 0;
   params.color = 0;
   // A pass from random planes starts with every pixel reliable (nothing to
   // anchor to yet); a pass from earlier planes classifies them first.
   exec->Init(params, random_init);
-  for (int it = 0; it < num_iterations; ++it) {
+  for (int it = 0; it < params.num_iterations; ++it) {
     params.iteration = it;
     params.color = 0;
     if (params.use_anchors && (it > 0 || !random_init)) {

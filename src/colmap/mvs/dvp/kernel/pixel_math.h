@@ -20,6 +20,9 @@ namespace colmap {
 namespace mvs {
 namespace dvp {
 
+// COLMAP's DegToRad is host code; this is the device's copy of pi.
+constexpr float kPi = 3.14159265358979323846f;
+
 struct Vec3 {
   float x = 0, y = 0, z = 0;
 };
