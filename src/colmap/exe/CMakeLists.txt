@@ -3,5 +3,5 @@ add_library(colmap_dvp_cli STATIC
   dvp_patch_match_command.h dvp_patch_match_command.cc
   dvp_prior_extractor_command.h dvp_prior_extractor_command.cc)
 target_include_directories(colmap_dvp_cli PUBLIC "${PROJECT_SOURCE_DIR}/src")
-target_link_libraries(colmap_dvp_cli PUBLIC colmap_util colmap_controllers colmap_dvp_kernel
+target_link_libraries(colmap_dvp_cli PUBLIC colmap_util colmap_controllers colmap_dvp_stereo
   colmap_dvp_priors)

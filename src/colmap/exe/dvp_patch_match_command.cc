@@ -4,7 +4,7 @@
 #include <string>
 
 #include "colmap/controllers/option_manager.h"
-#include "colmap/mvs/dvp/kernel/dvp_patch_match.h"
+#include "colmap/mvs/dvp/stereo/patch_match_controller.h"
 #include "colmap/util/logging.h"
 
 namespace colmap {

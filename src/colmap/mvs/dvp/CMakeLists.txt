@@ -1,5 +1,6 @@
-# The DVP-MVS module: util/ (file helpers), priors/ (CPU) and kernel/ (CUDA
-# and CPU backends).
+# The DVP-MVS module: util/ (file helpers), priors/ (CPU), kernel/ (device
+# code, CUDA and CPU backends) and stereo/ (the host side of the kernel).
 add_subdirectory(util)
 add_subdirectory(priors)
 add_subdirectory(kernel)
+add_subdirectory(stereo)

@@ -1,4 +1,4 @@
-#include "colmap/mvs/dvp/kernel/work_queue.h"
+#include "colmap/mvs/dvp/stereo/work_queue.h"
 
 #include <mutex>
 #include <set>

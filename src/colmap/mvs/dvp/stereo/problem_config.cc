@@ -1,4 +1,4 @@
-#include "colmap/mvs/dvp/kernel/problem_config.h"
+#include "colmap/mvs/dvp/stereo/problem_config.h"
 
 #include <algorithm>
 #include <fstream>

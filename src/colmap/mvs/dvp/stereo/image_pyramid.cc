@@ -1,4 +1,4 @@
-#include "colmap/mvs/dvp/kernel/image_pyramid.h"
+#include "colmap/mvs/dvp/stereo/image_pyramid.h"
 
 #include <algorithm>
 #include <cmath>

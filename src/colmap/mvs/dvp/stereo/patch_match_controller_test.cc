@@ -1,7 +1,7 @@
 // The controller on a small workspace written here (three views of a
 // textured plane): outputs in COLMAP's format, resume, and clear errors for
 // bad input that name the file.
-#include "colmap/mvs/dvp/kernel/dvp_patch_match.h"
+#include "colmap/mvs/dvp/stereo/patch_match_controller.h"
 
 #include <algorithm>
 #include <chrono>
@@ -57,7 +57,7 @@ class DvpPatchMatchTest : public ::testing::Test {
         }
       const std::string name = "view" + std::to_string(i) + ".png";
       ASSERT_TRUE(bitmap.Write((root_ / "images" / name).string()));
-      Image image;
+      colmap::Image image;  // the sparse model's, not mvs::Image
       image.SetImageId(i + 1);
       image.SetCameraId(1);
       image.SetName(name);

@@ -1,4 +1,4 @@
-#include "colmap/mvs/dvp/kernel/patch_match_options.h"
+#include "colmap/mvs/dvp/stereo/patch_match_options.h"
 
 #include <sstream>
 #include <stdexcept>

@@ -1,0 +1,25 @@
+# The host side of dvp_patch_match_stereo: options, the workspace's files,
+# the image pyramid and the controller that schedules the kernel's passes.
+add_library(colmap_dvp_stereo STATIC
+  patch_match_options.h patch_match_options.cc
+  problem_config.h problem_config.cc
+  workspace.h workspace.cc
+  image_pyramid.h image_pyramid.cc
+  views.h views.cc
+  work_queue.h
+  workers.h workers.cc
+  patch_match_controller.h patch_match_controller.cc)
+target_include_directories(colmap_dvp_stereo PUBLIC "${PROJECT_SOURCE_DIR}/src")
+# The controller knows the priors only through their file format (prior_io).
+target_link_libraries(colmap_dvp_stereo PUBLIC
+  colmap_dvp_kernel colmap_dvp_priors colmap_dvp_util colmap_mvs colmap_math colmap_sensor
+  colmap_util)
+
+if(DVP_TESTS_ENABLED)
+  dvp_add_test(dvp_stereo_work_queue_test
+    SRCS work_queue_test.cc
+    LINK_LIBS colmap_dvp_stereo)
+  dvp_add_test(dvp_patch_match_test
+    SRCS patch_match_controller_test.cc
+    LINK_LIBS colmap_dvp_stereo colmap_scene)
+endif()

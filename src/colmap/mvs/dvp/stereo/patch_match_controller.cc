@@ -1,0 +1,376 @@
+#include "colmap/mvs/dvp/stereo/patch_match_controller.h"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+#include <utility>
+
+#include "colmap/mvs/dvp/stereo/image_pyramid.h"
+#include "colmap/mvs/dvp/stereo/work_queue.h"
+#include "colmap/util/logging.h"
+#include "colmap/util/string.h"
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+namespace {
+
+// COLMAP's patch_match_stereo default.
+constexpr double kMinTriangulationAngleDeg = 1.0;
+// The most scales the automatic choice (num_scales -1) takes.
+constexpr int kMaxAutoScales = 8;
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+DvpPatchMatchController::DvpPatchMatchController(const DvpPatchMatchOptions& options,
+                                                 std::string workspace_path,
+                                                 std::string workspace_format,
+                                                 std::string config_path,
+                                                 BackendFactory make_backends)
+    : options_(options),
+      workspace_path_(std::move(workspace_path)),
+      workspace_format_(std::move(workspace_format)),
+      config_path_(std::move(config_path)),
+      make_backends_(std::move(make_backends)),
+      output_type_(options.geom_consistency ? MapType::kGeometric : MapType::kPhotometric) {}
+
+DvpRunSummary DvpPatchMatchController::Run() {
+  const auto start = std::chrono::steady_clock::now();
+  options_.Check();
+  ReadWorkspace();
+  ReadProblems();
+  FindFinishedProblems();
+  if (summary_.num_skipped == summary_.num_problems) {
+    LOG(INFO) << "All " << summary_.num_problems << " problems have their outputs already; "
+              << "nothing to do (--DvpPatchMatchStereo.overwrite 1 recomputes them).";
+    return summary_;
+  }
+  // Backends: created only once there is work, so that a finished
+  // workspace resumes without touching a GPU.
+  CreateWorkers();
+  FindInvolvedImages();
+  ChooseNumScales();
+  CheckPriorsExist();
+  ReadViews();
+  LOG(INFO) << "dvp_patch_match_stereo: " << problems_.size() << " problems ("
+            << summary_.num_skipped << " already done), " << num_scales_
+            << " scale(s), backend " << summary_.backend;
+  RunSchedule();
+  summary_.seconds = SecondsSince(start);
+  LOG(INFO) << StringPrintf("dvp_patch_match_stereo finished %d problems in %.1f s",
+                            summary_.num_problems - summary_.num_skipped, summary_.seconds);
+  return summary_;
+}
+
+void DvpPatchMatchController::ReadWorkspace() {
+  workspace_ = std::make_unique<DvpWorkspace>(workspace_path_, workspace_format_, config_path_,
+                                              options_.prior_path, options_.max_image_size);
+  // Depth ranges: COLMAP's robust ranges from the sparse points.
+  depth_ranges_ = workspace_->GetModel().ComputeDepthRanges();
+}
+
+void DvpPatchMatchController::ReadProblems() {
+  problems_ = workspace_->ReadProblems(kMinTriangulationAngleDeg);
+  problems_.erase(std::remove_if(problems_.begin(), problems_.end(),
+                                 [&](const StereoProblem& p) {
+                                   if (!p.src_image_idxs.empty()) return false;
+                                   LOG(WARNING) << "Ignoring " << workspace_->ImageName(p.ref_image_idx)
+                                                << ": it has no source images.";
+                                   return true;
+                                 }),
+                  problems_.end());
+  for (auto& p : problems_) {
+    if (p.src_image_idxs.size() > static_cast<size_t>(kMaxSourceViews)) {
+      LOG(WARNING) << workspace_->ImageName(p.ref_image_idx) << ": using the first "
+                   << kMaxSourceViews << " of " << p.src_image_idxs.size() << " source images.";
+      p.src_image_idxs.resize(kMaxSourceViews);
+    }
+  }
+  if (problems_.empty()) {
+    throw std::runtime_error(workspace_->ConfigPath() + " defines no usable problems.");
+  }
+}
+
+void DvpPatchMatchController::FindFinishedProblems() {
+  summary_.num_problems = static_cast<int>(problems_.size());
+  done_.assign(problems_.size(), false);
+  for (size_t i = 0; i < problems_.size(); ++i) {
+    done_[i] = !options_.overwrite && workspace_->HasMaps(problems_[i].ref_image_idx, output_type_);
+    if (done_[i]) ++summary_.num_skipped;
+  }
+}
+
+void DvpPatchMatchController::CreateWorkers() {
+  backends_ = make_backends_();
+  THROW_CHECK(!backends_.empty());
+  for (const auto& b : backends_) {
+    summary_.backend += (summary_.backend.empty() ? "" : ",") + b->Name();
+  }
+}
+
+void DvpPatchMatchController::FindInvolvedImages() {
+  involved_.clear();
+  for (const auto& p : problems_) {
+    involved_.push_back(p.ref_image_idx);
+    involved_.insert(involved_.end(), p.src_image_idxs.begin(), p.src_image_idxs.end());
+  }
+  std::sort(involved_.begin(), involved_.end());
+  involved_.erase(std::unique(involved_.begin(), involved_.end()), involved_.end());
+}
+
+void DvpPatchMatchController::ChooseNumScales() {
+  int max_side = 0;
+  for (int idx : involved_) {
+    const Image& image = workspace_->GetModel().images[idx];
+    max_side = std::max<int>(max_side, std::max(image.GetWidth(), image.GetHeight()));
+  }
+  num_scales_ = options_.num_scales;
+  if (num_scales_ < 0) {
+    num_scales_ = 1;
+    while ((max_side >> (num_scales_ - 1)) > options_.coarsest_max_size &&
+           num_scales_ < kMaxAutoScales) {
+      ++num_scales_;
+    }
+  }
+  summary_.num_scales = num_scales_;
+}
+
+void DvpPatchMatchController::CheckPriorsExist() const {
+  const bool want_labels = options_.kernel.use_anchors && options_.kernel.edge_aligned_anchors;
+  if (!(want_labels || options_.init_from_prior_depth) || workspace_->HasPriors()) return;
+  if (options_.init_from_prior_depth) {
+    throw std::runtime_error("--DvpPatchMatchStereo.init_from_prior_depth needs the priors in " +
+                             workspace_->PriorsDir() + "; run colmap dvp_prior_extractor first.");
+  }
+  LOG(WARNING) << "No priors in " << workspace_->PriorsDir()
+               << ": running without the depth-edge aligned prior (run colmap "
+                  "dvp_prior_extractor first to use it).";
+}
+
+void DvpPatchMatchController::ReadViews() {
+  const size_t num_images = workspace_->GetModel().images.size();
+  std::vector<bool> is_ref(num_images, false);
+  for (const auto& p : problems_) is_ref[p.ref_image_idx] = true;
+  const bool read_labels = options_.kernel.use_anchors && options_.kernel.edge_aligned_anchors &&
+                           workspace_->HasPriors();
+  views_.assign(num_images, ViewInfo());
+  for (int idx : involved_) {
+    ViewInfo& v = views_[idx];
+    v = ReadView(*workspace_, idx, num_scales_);
+    if (is_ref[idx] && read_labels) v.labels = workspace_->ReadLabels(idx);
+    if (is_ref[idx] && options_.init_from_prior_depth) {
+      v.prior_depth = workspace_->ReadPriorDepth(idx);
+    }
+  }
+  for (size_t i = 0; i < problems_.size(); ++i) {
+    if (!done_[i]) continue;
+    const int r = problems_[i].ref_image_idx;
+    views_[r].done_depth = workspace_->ReadDepthMap(r, output_type_);
+  }
+  states_.assign(problems_.size(), ProblemState());
+  done_depth_at_scale_.assign(num_images, HostImage());
+}
+
+void DvpPatchMatchController::RunSchedule() {
+  int pass_index = 0;
+  for (int scale = num_scales_ - 1; scale >= 0; --scale) {
+    for (size_t i = 0; i < problems_.size(); ++i) {
+      if (!done_[i]) continue;
+      const int r = problems_[i].ref_image_idx;
+      const ImageScale& s = views_[r].scales[scale];
+      done_depth_at_scale_[r] = ResampleNearest(views_[r].done_depth, s.gray.width, s.gray.height);
+    }
+    // The maps are written at the finest scale, by the last pass of each
+    // type: photometric maps by the photometric pass, geometric ones by
+    // the last geometric pass.
+    RunPass({pass_index++, scale, /*geometric=*/false, "photometric", scale == 0});
+    if (!options_.geom_consistency) continue;
+    for (int g = 0; g < options_.num_geom_passes; ++g) {
+      const bool last = g + 1 == options_.num_geom_passes;
+      RunPass({pass_index++, scale, /*geometric=*/true, last ? "geometric-final" : "geometric",
+               scale == 0 && last});
+    }
+  }
+}
+
+void DvpPatchMatchController::RunPass(const Pass& pass) {
+  // Snapshot source depths so every problem of this pass sees the previous
+  // pass (the order of problems and workers then cannot change results).
+  const std::vector<HostImage> source_depths = SnapshotSourceDepths(pass.scale);
+  RunOnWorkers(problems_.size(), backends_.size(), [&](size_t worker, size_t i) {
+    if (!done_[i]) ProcessProblem(worker, i, pass, source_depths);
+  });
+}
+
+// Latest depth of an image at the current scale, for geometric terms;
+// nullptr for finished problems (done_depth_at_scale_ has theirs) and
+// images that are no problem's reference.
+const HostImage* DvpPatchMatchController::LatestDepth(int image_idx) const {
+  for (size_t i = 0; i < problems_.size(); ++i) {
+    if (problems_[i].ref_image_idx != image_idx) continue;
+    if (done_[i]) return nullptr;
+    return states_[i].depth_image.Empty() ? nullptr : &states_[i].depth_image;
+  }
+  return nullptr;
+}
+
+// Photometric passes of finer scales see the coarser scale's depths (for
+// visibility restoration only: the geometric term is off there).
+std::vector<HostImage> DvpPatchMatchController::SnapshotSourceDepths(int scale) const {
+  std::vector<HostImage> snapshot(workspace_->GetModel().images.size());
+  for (int idx : involved_) {
+    const HostImage* d = LatestDepth(idx);
+    const HostImage& size = views_[idx].scales[scale].gray;
+    if (d != nullptr) {
+      snapshot[idx] =
+          d->width == size.width ? *d : ResampleNearest(*d, size.width, size.height);
+    } else if (!done_depth_at_scale_[idx].Empty()) {
+      snapshot[idx] = done_depth_at_scale_[idx];
+    }
+  }
+  return snapshot;
+}
+
+void DvpPatchMatchController::ProcessProblem(size_t worker, size_t problem_idx, const Pass& pass,
+                                             const std::vector<HostImage>& source_depths) {
+  const auto start = std::chrono::steady_clock::now();
+  const StereoProblem& problem = problems_[problem_idx];
+  const ViewInfo& ref = views_[problem.ref_image_idx];
+  const ImageScale& rs = ref.scales[pass.scale];
+  PassProblem pp;
+  pp.ref_image = &rs.gray;
+  pp.K = rs.K;
+  HostImage labels;
+  if (!ref.labels.Empty()) {
+    labels = ResampleNearest(ref.labels, rs.gray.width, rs.gray.height);
+    pp.labels = &labels;
+  }
+  for (int src : problem.src_image_idxs) {
+    const ViewInfo& sv = views_[src];
+    PassSource ps;
+    ps.image = &sv.scales[pass.scale].gray;
+    ps.K = sv.scales[pass.scale].K;
+    ps.src_from_ref = SourceFromReference(sv, ref);
+    ps.ref_from_src = Inverse(ps.src_from_ref);
+    if (!source_depths[src].Empty()) ps.depth = &source_depths[src];
+    pp.sources.push_back(ps);
+  }
+  pp.params = ProblemParams(problem, pass);
+  const std::vector<Plane> init = InitialPlanes(problem_idx, pass, &pp.random_init);
+  pp.init_planes = &init;
+  PassResult result = backends_[worker]->RunPass(pp);
+  ProblemState& st = states_[problem_idx];
+  st.planes = std::move(result.planes);
+  st.depth_image.width = rs.gray.width;
+  st.depth_image.height = rs.gray.height;
+  st.depth_image.data.resize(st.planes.size());
+  for (size_t k = 0; k < st.planes.size(); ++k) st.depth_image.data[k] = st.planes[k].depth;
+  if (pass.write_maps) {
+    workspace_->WriteMaps(problem.ref_image_idx,
+                          pass.geometric ? MapType::kGeometric : MapType::kPhotometric,
+                          rs.gray.width, rs.gray.height, result.filtered_depth, st.planes);
+  }
+  LogPass(worker, problem_idx, pass, pp.params, result, SecondsSince(start));
+}
+
+// The options' parameters with this problem's depth range and this
+// scale's anchor radius.
+KernelParams DvpPatchMatchController::ProblemParams(const StereoProblem& problem,
+                                                    const Pass& pass) const {
+  KernelParams params = options_.ToKernelParams();
+  params.pass_index = pass.index;
+  params.geometric = pass.geometric;
+  const auto [range_min, range_max] = depth_ranges_[problem.ref_image_idx];
+  params.depth_min = params.depth_min > 0 ? params.depth_min : range_min;
+  params.depth_max = params.depth_max > 0 ? params.depth_max : range_max;
+  const ViewInfo& ref = views_[problem.ref_image_idx];
+  if (!(params.depth_min > 0 && params.depth_max > params.depth_min)) {
+    throw std::runtime_error("Image " + ref.name +
+                             " sees no sparse points, so its depth range is unknown; pass "
+                             "--DvpPatchMatchStereo.depth_min and depth_max.");
+  }
+  if (params.anchor_max_radius <= 0) {
+    const HostImage& gray = ref.scales[pass.scale].gray;
+    params.anchor_max_radius = std::max(gray.width, gray.height) / 2;
+  }
+  return params;
+}
+
+// A geometric pass starts from the photometric planes, a finer scale from
+// the coarser scale's, the coarsest from the prior's depth when asked to,
+// and otherwise from random planes (random_init, an empty vector).
+std::vector<Plane> DvpPatchMatchController::InitialPlanes(size_t problem_idx, const Pass& pass,
+                                                          bool* random_init) const {
+  const ProblemState& st = states_[problem_idx];
+  const ViewInfo& ref = views_[problems_[problem_idx].ref_image_idx];
+  const ImageScale& rs = ref.scales[pass.scale];
+  *random_init = false;
+  if (pass.geometric) return st.planes;
+  if (pass.scale + 1 < num_scales_) {
+    const ImageScale& coarse = ref.scales[pass.scale + 1];
+    return UpsamplePlanes(st.planes, coarse.K, coarse.gray.width, coarse.gray.height, rs.K,
+                          rs.gray.width, rs.gray.height);
+  }
+  if (!ref.prior_depth.Empty()) {
+    const HostImage d = ResampleNearest(ref.prior_depth, rs.gray.width, rs.gray.height);
+    std::vector<Plane> init(d.data.size());
+    for (size_t k = 0; k < d.data.size(); ++k) {
+      init[k].depth = d.data[k];
+      init[k].n = MakeVec3(0, 0, 0);  // InitPixel draws a facing normal
+    }
+    return init;
+  }
+  *random_init = true;
+  return {};
+}
+
+// One progress line per problem and pass. The deformable share shows how
+// far the prior's areas let the anchor search reach.
+void DvpPatchMatchController::LogPass(size_t worker, size_t problem_idx, const Pass& pass,
+                                      const KernelParams& params, const PassResult& result,
+                                      double seconds) {
+  size_t num_reliable = 0, num_valid = 0, num_deformable = 0;
+  for (uint8_t r : result.reliable) num_reliable += r;
+  for (size_t k = 0; k < result.num_anchors.size(); ++k) {
+    num_deformable += IsDeformable(params, result.reliable[k], result.num_anchors[k]);
+  }
+  for (float d : result.filtered_depth) num_valid += d > 0;
+  const StereoProblem& problem = problems_[problem_idx];
+  const ViewInfo& ref = views_[problem.ref_image_idx];
+  const HostImage& gray = ref.scales[pass.scale].gray;
+  std::lock_guard<std::mutex> lock(log_mutex_);
+  const double n = static_cast<double>(states_[problem_idx].planes.size());
+  LOG(INFO) << StringPrintf(
+      "[scale %d/%d, %s] %s (%dx%d, %d sources) on %s: %.2f s, %.0f%% reliable, "
+      "%.0f%% deformable, %.0f%% kept",
+      num_scales_ - pass.scale, num_scales_, pass.name, ref.name.c_str(), gray.width,
+      gray.height, static_cast<int>(problem.src_image_idxs.size()),
+      backends_[worker]->Name().c_str(), seconds, 100.0 * num_reliable / n,
+      100.0 * num_deformable / n, 100.0 * num_valid / n);
+}
+
+DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
+                               const std::string& workspace_path,
+                               const std::string& workspace_format,
+                               const std::string& config_path) {
+  return RunDvpPatchMatch(options, workspace_path, workspace_format, config_path,
+                          [&options] { return CreateBackends(options); });
+}
+
+DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
+                               const std::string& workspace_path,
+                               const std::string& workspace_format,
+                               const std::string& config_path,
+                               const BackendFactory& make_backends) {
+  DvpPatchMatchController controller(options, workspace_path, workspace_format, config_path,
+                                     make_backends);
+  return controller.Run();
+}
+
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap

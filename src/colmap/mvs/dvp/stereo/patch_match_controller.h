@@ -1,0 +1,112 @@
+// The controller of `colmap dvp_patch_match_stereo`, in the shape of
+// COLMAP's PatchMatchController: read the workspace, read the problems,
+// run the coarse-to-fine schedule of passes over all problems on the chosen
+// backends, process one problem of a pass at a time. Every file goes
+// through DvpWorkspace.
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "colmap/mvs/dvp/kernel/backend.h"
+#include "colmap/mvs/dvp/stereo/patch_match_options.h"
+#include "colmap/mvs/dvp/stereo/problem_config.h"
+#include "colmap/mvs/dvp/stereo/views.h"
+#include "colmap/mvs/dvp/stereo/workers.h"
+#include "colmap/mvs/dvp/stereo/workspace.h"
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+
+struct DvpRunSummary {
+  int num_problems = 0;
+  int num_skipped = 0;  // outputs existed already (resume)
+  int num_scales = 0;
+  std::string backend;
+  double seconds = 0;
+};
+
+class DvpPatchMatchController {
+ public:
+  DvpPatchMatchController(const DvpPatchMatchOptions& options, std::string workspace_path,
+                          std::string workspace_format, std::string config_path,
+                          BackendFactory make_backends);
+
+  // Runs the whole workspace. Throws std::runtime_error with a message that
+  // names the offending file and the fix for bad input.
+  DvpRunSummary Run();
+
+ private:
+  // One pass of the schedule over every unfinished problem.
+  struct Pass {
+    int index = 0;  // distinct per pass, for the random streams
+    int scale = 0;
+    bool geometric = false;
+    const char* name = "";
+    bool write_maps = false;  // at the finest scale, the last pass of its type
+  };
+  // The latest pass of one problem at the current scale.
+  struct ProblemState {
+    std::vector<Plane> planes;
+    HostImage depth_image;  // unfiltered depth (the source depth of others)
+  };
+
+  void ReadWorkspace();
+  void ReadProblems();
+  void FindFinishedProblems();
+  void CreateWorkers();
+  void FindInvolvedImages();
+  void ChooseNumScales();
+  void ReadViews();
+  void CheckPriorsExist() const;
+  void RunSchedule();
+  void RunPass(const Pass& pass);
+  const HostImage* LatestDepth(int image_idx) const;
+  std::vector<HostImage> SnapshotSourceDepths(int scale) const;
+  void ProcessProblem(size_t worker, size_t problem_idx, const Pass& pass,
+                      const std::vector<HostImage>& source_depths);
+  KernelParams ProblemParams(const StereoProblem& problem, const Pass& pass) const;
+  std::vector<Plane> InitialPlanes(size_t problem_idx, const Pass& pass, bool* random_init) const;
+  void LogPass(size_t worker, size_t problem_idx, const Pass& pass, const KernelParams& params,
+               const PassResult& result, double seconds);
+
+  const DvpPatchMatchOptions options_;
+  const std::string workspace_path_;
+  const std::string workspace_format_;
+  const std::string config_path_;
+  const BackendFactory make_backends_;
+  const MapType output_type_;
+
+  std::unique_ptr<DvpWorkspace> workspace_;
+  std::vector<StereoProblem> problems_;
+  std::vector<bool> done_;  // outputs exist (resume)
+  std::vector<std::pair<float, float>> depth_ranges_;
+  std::vector<int> involved_;  // every reference and source image, sorted
+  std::vector<ViewInfo> views_;
+  std::vector<ProblemState> states_;
+  // Final depths of finished problems at the current scale.
+  std::vector<HostImage> done_depth_at_scale_;
+  std::vector<std::unique_ptr<Backend>> backends_;
+  int num_scales_ = 0;
+  DvpRunSummary summary_;
+  std::mutex log_mutex_;
+};
+
+// The entry point of the command: the controller on CreateBackends(options)
+// or on the workers of `make_backends`.
+DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
+                               const std::string& workspace_path,
+                               const std::string& workspace_format = "COLMAP",
+                               const std::string& config_path = "");
+DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
+                               const std::string& workspace_path,
+                               const std::string& workspace_format,
+                               const std::string& config_path,
+                               const BackendFactory& make_backends);
+
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap

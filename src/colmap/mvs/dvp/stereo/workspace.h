@@ -1,0 +1,81 @@
+// The files of one `colmap dvp_patch_match_stereo` run, and nothing else
+// touches them: the COLMAP dense workspace read as patch_match_stereo reads
+// it (sparse model, images, stereo/patch-match.cfg), the priors of
+// dvp_prior_extractor (through prior_io's paths and readers), and the depth
+// and normal maps it writes in COLMAP's format.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "colmap/mvs/dvp/kernel/backend.h"
+#include "colmap/mvs/dvp/stereo/problem_config.h"
+#include "colmap/mvs/model.h"
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+
+// The two kinds of maps, named as COLMAP names them in its file names.
+enum class MapType { kPhotometric, kGeometric };
+const char* MapTypeName(MapType type);
+
+class DvpWorkspace {
+ public:
+  // Checks the format and that the workspace holds a sparse model, reads
+  // it with its cameras downsized to max_image_size (> 0), and creates the
+  // output folders. An empty config_path is stereo/patch-match.cfg, an
+  // empty prior_path stereo/dvp_priors. Throws std::runtime_error naming
+  // the fix.
+  DvpWorkspace(const std::string& workspace_path, const std::string& workspace_format,
+               const std::string& config_path, const std::string& prior_path,
+               int max_image_size);
+
+  const Model& GetModel() const { return model_; }
+  const std::string& ConfigPath() const { return config_path_; }
+  const std::string& PriorsDir() const { return priors_dir_; }
+  std::string ImageName(int image_idx) const { return model_.GetImageName(image_idx); }
+
+  // patch-match.cfg, as patch_match_stereo reads it.
+  std::vector<StereoProblem> ReadProblems(double min_triangulation_angle_deg) const;
+
+  // The image at its working size (max_image_size), gray levels 0..1.
+  HostImage ReadImage(int image_idx) const;
+
+  // Whether the priors folder exists (dvp_prior_extractor has run).
+  bool HasPriors() const;
+  // The prior's label map and aligned depth of an image, resampled to its
+  // working size. Throw naming the file when it is missing, of another
+  // image's aspect ratio, or corrupt.
+  HostImage ReadLabels(int image_idx) const;
+  HostImage ReadPriorDepth(int image_idx) const;
+
+  // Outputs: stereo/{depth,normal}_maps/<image>.<type>.bin.
+  std::string DepthMapPath(int image_idx, MapType type) const;
+  std::string NormalMapPath(int image_idx, MapType type) const;
+  bool HasMaps(int image_idx, MapType type) const;
+  // A finished problem's depth map (resume), read as strictly as the priors.
+  HostImage ReadDepthMap(int image_idx, MapType type) const;
+  // Writes the depth map (depth <= 0: 0, invalid) and the camera-frame
+  // normals of `planes` (0 where the depth is invalid), each atomically.
+  void WriteMaps(int image_idx, MapType type, int width, int height,
+                 const std::vector<float>& depth, const std::vector<Plane>& planes) const;
+
+ private:
+  void ReadModel(const std::string& format, int max_image_size);
+  HostImage ReadPriorMap(const std::string& path, bool labels, int image_idx) const;
+
+  std::string workspace_path_;
+  std::string config_path_;
+  std::string priors_dir_;
+  std::string depth_dir_;
+  std::string normal_dir_;
+  Model model_;
+  // Image sizes before max_image_size: the prior's maps have these.
+  std::vector<std::pair<int, int>> original_sizes_;
+};
+
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap
