@@ -139,103 +139,60 @@ RegionSet PlanarizeRegions(const Grid<int32_t>& dispersed,
   return set;
 }
 
-int ErodeRegions(const Grid<float>& inverse_depth,
-                 const PinholeIntrinsics& intrinsics,
-                 const DvpPriorOptions& options,
-                 RegionSet* set) {
+namespace {
+
+// One pre-division of a region (method 0: by plane residuals, 1: by
+// orientation) put to the paper's erosion test. Returns the inlier gain when
+// it passes, else -1; `classes` holds the division. `scratch` is -1 on the
+// region's pixels before and after.
+double TryDivision(int method, const std::vector<int>& pixels, const RegionPlane& plane_k,
+                   const Grid<float>& inverse_depth, const PinholeIntrinsics& intrinsics,
+                   const DvpPriorOptions& options, Grid<int32_t>* scratch,
+                   std::vector<uint8_t>* classes_out) {
   const PlaneFitOptions fit = PlaneFitOptionsFrom(options);
-  // Class of each pixel of the region being tried, -1 elsewhere.
-  Grid<int32_t> scratch(inverse_depth.width, inverse_depth.height, -1);
-  std::deque<int> worklist;
-  for (size_t id = 0; id < set->regions.size(); ++id) {
-    if (set->regions[id].alive) worklist.push_back(static_cast<int>(id));
+  std::vector<uint8_t>& classes = *classes_out;
+  const bool divided =
+      method == 0
+          ? ResidualPartition(pixels, plane_k, inverse_depth, fit, &classes)
+          : OrientationPartition(pixels, inverse_depth, intrinsics,
+                                 &classes);
+  if (!divided) return -1;
+  std::vector<int> part[2];
+  for (size_t i = 0; i < pixels.size(); ++i) {
+    part[classes[i]].push_back(pixels[i]);
   }
-  int splits = 0;
-  while (!worklist.empty()) {
-    const int id = worklist.front();
-    worklist.pop_front();
-    const RegionPlane plane_k = set->regions[id].plane;
-    if (!plane_k.valid || plane_k.inlier_ratio <= 0 ||
-        plane_k.inlier_ratio * options.gamma > 1.0) {
-      continue;
-    }
-    const std::vector<int> pixels = set->regions[id].pixels;
-    // Both pre-divisions are tried; the one that passes the paper's test with
-    // the larger inlier gain wins.
-    std::vector<uint8_t> best_classes;
-    double best_gain = -1;
-    for (int method = 0; method < 2; ++method) {
-      std::vector<uint8_t> classes;
-      const bool divided =
-          method == 0
-              ? ResidualPartition(pixels, plane_k, inverse_depth, fit, &classes)
-              : OrientationPartition(pixels, inverse_depth, intrinsics,
-                                     &classes);
-      if (!divided) continue;
-      std::vector<int> part[2];
-      for (size_t i = 0; i < pixels.size(); ++i) {
-        part[classes[i]].push_back(pixels[i]);
-      }
-      const RegionPlane plane_i = FitRegionPlane(inverse_depth, part[0], fit);
-      const RegionPlane plane_j = FitRegionPlane(inverse_depth, part[1], fit);
-      if (!plane_i.valid || !plane_j.valid) continue;
-      for (size_t i = 0; i < pixels.size(); ++i) {
-        scratch.data[pixels[i]] = classes[i];
-      }
-      const std::vector<int> meeting = MeetingPixels(pixels, classes, scratch);
-      SimilarityData data;
-      data.inverse_depth = &inverse_depth;
-      data.membership = &scratch;
-      data.id_i = 0;
-      data.id_j = 1;
-      const double sim =
-          PlaneSimilarity(plane_i, plane_j, meeting, inverse_depth.width,
-                          intrinsics, options.similarity_offset_scale, &data);
-      for (const int p : pixels) scratch.data[p] = -1;
-      const double gain = (plane_i.inlier_ratio + plane_j.inlier_ratio) /
-                          (2.0 * plane_k.inlier_ratio);
-      const bool passes = sim <= options.sigma && gain >= options.gamma;
-      VLOG(2) << "erosion (" << (method == 0 ? "residual" : "orientation")
-              << "): region of " << pixels.size() << " px, r_k "
-              << plane_k.inlier_ratio << " -> " << part[0].size()
-              << " px r_i " << plane_i.inlier_ratio << ", " << part[1].size()
-              << " px r_j " << plane_j.inlier_ratio << ", sim " << sim
-              << ", gain " << gain << (passes ? ": passes" : ": fails");
-      if (passes && gain > best_gain) {
-        best_gain = gain;
-        best_classes = std::move(classes);
-      }
-    }
-    const bool split = best_gain > 0;
-    if (split) {
-      for (size_t i = 0; i < pixels.size(); ++i) {
-        scratch.data[pixels[i]] = best_classes[i];
-      }
-      const std::vector<std::vector<int>> pieces =
-          ConnectedComponents(scratch, pixels);
-      set->regions[id].alive = false;
-      for (const int p : pixels) set->labels.data[p] = -1;
-      for (const std::vector<int>& piece : pieces) {
-        if (static_cast<int>(piece.size()) > options.min_region_size) {
-          worklist.push_back(AddRegion(piece, inverse_depth, fit, set));
-        }
-      }
-      ++splits;
-    }
-    for (const int p : pixels) scratch.data[p] = -1;
+  const RegionPlane plane_i = FitRegionPlane(inverse_depth, part[0], fit);
+  const RegionPlane plane_j = FitRegionPlane(inverse_depth, part[1], fit);
+  if (!plane_i.valid || !plane_j.valid) return -1;
+  for (size_t i = 0; i < pixels.size(); ++i) {
+    scratch->data[pixels[i]] = classes[i];
   }
-  return splits;
+  const std::vector<int> meeting = MeetingPixels(pixels, classes, *scratch);
+  SimilarityData data;
+  data.inverse_depth = &inverse_depth;
+  data.membership = scratch;
+  data.id_i = 0;
+  data.id_j = 1;
+  const double sim =
+      PlaneSimilarity(plane_i, plane_j, meeting, inverse_depth.width,
+                      intrinsics, options.similarity_offset_scale, &data);
+  for (const int p : pixels) scratch->data[p] = -1;
+  const double gain = (plane_i.inlier_ratio + plane_j.inlier_ratio) /
+                      (2.0 * plane_k.inlier_ratio);
+  const bool passes = sim <= options.sigma && gain >= options.gamma;
+  VLOG(2) << "erosion (" << (method == 0 ? "residual" : "orientation")
+          << "): region of " << pixels.size() << " px, r_k "
+          << plane_k.inlier_ratio << " -> " << part[0].size()
+          << " px r_i " << plane_i.inlier_ratio << ", " << part[1].size()
+          << " px r_j " << plane_j.inlier_ratio << ", sim " << sim
+          << ", gain " << gain << (passes ? ": passes" : ": fails");
+  return passes ? gain : -1;
 }
 
-int DilateRegions(const Grid<float>& inverse_depth,
-                  const PinholeIntrinsics& intrinsics,
-                  const DvpPriorOptions& options,
-                  RegionSet* set) {
-  const PlaneFitOptions fit = PlaneFitOptionsFrom(options);
-  const Grid<int32_t>& labels = set->labels;
+// Where each pair of regions meets: pixels of one region beside the other,
+// and unlabelled pixels with both within kAdjacencyRadius.
+std::map<Pair, std::vector<int>> FindMeetings(const Grid<int32_t>& labels) {
   const int width = labels.width;
-
-  // Where each pair of regions meets.
   std::map<Pair, std::vector<int>> meeting;
   std::vector<int32_t> nearby;
   for (int y = 0; y < labels.height; ++y) {
@@ -270,6 +227,105 @@ int DilateRegions(const Grid<float>& inverse_depth,
       }
     }
   }
+  return meeting;
+}
+
+// After regions u and v merged into w (the newest region): w takes over
+// their meetings and neighbours. Returns the regions w now meets.
+std::set<int> MoveMeetings(int u, int v, int w, std::map<Pair, std::vector<int>>* meeting,
+                           std::vector<std::set<int>>* neighbours) {
+  neighbours->emplace_back();
+  meeting->erase(MakePair(u, v));
+  std::set<int> others;
+  for (const int x : (*neighbours)[u]) others.insert(x);
+  for (const int x : (*neighbours)[v]) others.insert(x);
+  others.erase(u);
+  others.erase(v);
+  for (const int x : others) {
+    std::vector<int> joined;
+    for (const int old : {u, v}) {
+      auto it = meeting->find(MakePair(old, x));
+      if (it == meeting->end()) continue;
+      joined.insert(joined.end(), it->second.begin(), it->second.end());
+      meeting->erase(it);
+    }
+    (*neighbours)[x].erase(u);
+    (*neighbours)[x].erase(v);
+    (*neighbours)[x].insert(w);
+    (*neighbours)[w].insert(x);
+    (*meeting)[MakePair(w, x)] = std::move(joined);
+  }
+  (*neighbours)[u].clear();
+  (*neighbours)[v].clear();
+  return others;
+}
+
+}  // namespace
+
+int ErodeRegions(const Grid<float>& inverse_depth,
+                 const PinholeIntrinsics& intrinsics,
+                 const DvpPriorOptions& options,
+                 RegionSet* set) {
+  const PlaneFitOptions fit = PlaneFitOptionsFrom(options);
+  // Class of each pixel of the region being tried, -1 elsewhere.
+  Grid<int32_t> scratch(inverse_depth.width, inverse_depth.height, -1);
+  std::deque<int> worklist;
+  for (size_t id = 0; id < set->regions.size(); ++id) {
+    if (set->regions[id].alive) worklist.push_back(static_cast<int>(id));
+  }
+  int splits = 0;
+  while (!worklist.empty()) {
+    const int id = worklist.front();
+    worklist.pop_front();
+    const RegionPlane plane_k = set->regions[id].plane;
+    if (!plane_k.valid || plane_k.inlier_ratio <= 0 ||
+        plane_k.inlier_ratio * options.gamma > 1.0) {
+      continue;
+    }
+    const std::vector<int> pixels = set->regions[id].pixels;
+    // Both pre-divisions are tried; the one that passes the paper's test with
+    // the larger inlier gain wins.
+    std::vector<uint8_t> best_classes;
+    double best_gain = -1;
+    for (int method = 0; method < 2; ++method) {
+      std::vector<uint8_t> classes;
+      const double gain = TryDivision(method, pixels, plane_k, inverse_depth, intrinsics,
+                                      options, &scratch, &classes);
+      if (gain > best_gain) {
+        best_gain = gain;
+        best_classes = std::move(classes);
+      }
+    }
+    const bool split = best_gain > 0;
+    if (split) {
+      for (size_t i = 0; i < pixels.size(); ++i) {
+        scratch.data[pixels[i]] = best_classes[i];
+      }
+      const std::vector<std::vector<int>> pieces =
+          ConnectedComponents(scratch, pixels);
+      set->regions[id].alive = false;
+      for (const int p : pixels) set->labels.data[p] = -1;
+      for (const std::vector<int>& piece : pieces) {
+        if (static_cast<int>(piece.size()) > options.min_region_size) {
+          worklist.push_back(AddRegion(piece, inverse_depth, fit, set));
+        }
+      }
+      ++splits;
+    }
+    for (const int p : pixels) scratch.data[p] = -1;
+  }
+  return splits;
+}
+
+int DilateRegions(const Grid<float>& inverse_depth,
+                  const PinholeIntrinsics& intrinsics,
+                  const DvpPriorOptions& options,
+                  RegionSet* set) {
+  const PlaneFitOptions fit = PlaneFitOptionsFrom(options);
+  const Grid<int32_t>& labels = set->labels;
+  const int width = labels.width;
+
+  std::map<Pair, std::vector<int>> meeting = FindMeetings(labels);
   std::vector<std::set<int>> neighbours(set->regions.size());
   for (const auto& [pair, pixels] : meeting) {
     neighbours[pair.first].insert(pair.second);
@@ -313,29 +369,7 @@ int DilateRegions(const Grid<float>& inverse_depth,
     const int w = AddRegion(std::move(pixels), inverse_depth, fit, set);
     VLOG(2) << "dilation: merged (sim " << sim << ") into " << set->regions[w].pixels.size()
             << " px (r " << set->regions[w].plane.inlier_ratio << ")";
-    neighbours.emplace_back();
-    meeting.erase(MakePair(u, v));
-    std::set<int> others;
-    for (const int x : neighbours[u]) others.insert(x);
-    for (const int x : neighbours[v]) others.insert(x);
-    others.erase(u);
-    others.erase(v);
-    for (const int x : others) {
-      std::vector<int> joined;
-      for (const int old : {u, v}) {
-        auto it = meeting.find(MakePair(old, x));
-        if (it == meeting.end()) continue;
-        joined.insert(joined.end(), it->second.begin(), it->second.end());
-        meeting.erase(it);
-      }
-      neighbours[x].erase(u);
-      neighbours[x].erase(v);
-      neighbours[x].insert(w);
-      neighbours[w].insert(x);
-      meeting[MakePair(w, x)] = std::move(joined);
-    }
-    neighbours[u].clear();
-    neighbours[v].clear();
+    const std::set<int> others = MoveMeetings(u, v, w, &meeting, &neighbours);
     for (const int x : others) consider(w, x);
     ++merges;
   }

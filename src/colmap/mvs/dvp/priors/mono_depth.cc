@@ -69,30 +69,60 @@ std::string NpyHeaderValue(const std::string& header,
   return header.substr(pos, end == std::string::npos ? end : end - pos);
 }
 
-Grid<float> ReadNpy(const std::string& path) {
-  const std::string bytes = ReadBytes(path);
-  THROW_CHECK(bytes.size() >= 10 && bytes.compare(0, 6, "\x93NUMPY") == 0)
-      << "Corrupt .npy file " << path
-      << ": no NumPy magic string. Re-save it with numpy.save.";
+// Where the header of a .npy file starts, and its length, by format version.
+size_t NpyHeaderStart(const std::string& bytes, const std::string& path, size_t* header_len) {
   const int major = static_cast<unsigned char>(bytes[6]);
-  size_t header_len = 0;
   size_t header_start = 0;
   if (major == 1) {
-    header_len = static_cast<unsigned char>(bytes[8]) |
-                 (static_cast<size_t>(static_cast<unsigned char>(bytes[9]))
-                  << 8);
+    *header_len = static_cast<unsigned char>(bytes[8]) |
+                  (static_cast<size_t>(static_cast<unsigned char>(bytes[9]))
+                   << 8);
     header_start = 10;
   } else if (major == 2 || major == 3) {
     THROW_CHECK_GE(bytes.size(), 12) << "Corrupt .npy file " << path;
     for (int i = 0; i < 4; ++i) {
-      header_len |= static_cast<size_t>(static_cast<unsigned char>(bytes[8 + i]))
-                    << (8 * i);
+      *header_len |= static_cast<size_t>(static_cast<unsigned char>(bytes[8 + i]))
+                     << (8 * i);
     }
     header_start = 12;
   } else {
     THROW_CHECK(false) << "Unsupported .npy version " << major << " in "
                        << path << ". Re-save it with numpy.save.";
   }
+  return header_start;
+}
+
+// The shape of a .npy map with its unit axes squeezed, so that (H, W, 1)
+// and (1, H, W) read as (H, W).
+std::vector<size_t> NpyDims(const std::string& header, const std::string& path) {
+  std::vector<size_t> shape;
+  std::stringstream shape_stream(NpyHeaderValue(header, "shape", path));
+  std::string dim;
+  while (std::getline(shape_stream, dim, ',')) {
+    dim.erase(std::remove(dim.begin(), dim.end(), ' '), dim.end());
+    if (dim.empty()) continue;
+    THROW_CHECK(dim.find_first_not_of("0123456789") == std::string::npos)
+        << "Corrupt .npy shape in " << path;
+    shape.push_back(std::stoul(dim));
+  }
+  std::vector<size_t> dims;
+  for (const size_t d : shape) {
+    if (d != 1) dims.push_back(d);
+  }
+  while (dims.size() < 2 && shape.size() >= 2) dims.insert(dims.begin(), 1);
+  THROW_CHECK_EQ(dims.size(), 2)
+      << "Wrong shape in " << path
+      << ": expected a single-channel map of shape (H, W).";
+  return dims;
+}
+
+Grid<float> ReadNpy(const std::string& path) {
+  const std::string bytes = ReadBytes(path);
+  THROW_CHECK(bytes.size() >= 10 && bytes.compare(0, 6, "\x93NUMPY") == 0)
+      << "Corrupt .npy file " << path
+      << ": no NumPy magic string. Re-save it with numpy.save.";
+  size_t header_len = 0;
+  const size_t header_start = NpyHeaderStart(bytes, path, &header_len);
   THROW_CHECK_LE(header_start + header_len, bytes.size())
       << "Corrupt .npy file " << path << ": truncated header.";
   const std::string header = bytes.substr(header_start, header_len);
@@ -112,25 +142,7 @@ Grid<float> ReadNpy(const std::string& path) {
                           "(numpy: depth.astype(np.float32)).";
   }
 
-  std::vector<size_t> shape;
-  std::stringstream shape_stream(NpyHeaderValue(header, "shape", path));
-  std::string dim;
-  while (std::getline(shape_stream, dim, ',')) {
-    dim.erase(std::remove(dim.begin(), dim.end(), ' '), dim.end());
-    if (dim.empty()) continue;
-    THROW_CHECK(dim.find_first_not_of("0123456789") == std::string::npos)
-        << "Corrupt .npy shape in " << path;
-    shape.push_back(std::stoul(dim));
-  }
-  // Squeeze unit axes so that (H, W, 1) and (1, H, W) read as (H, W).
-  std::vector<size_t> dims;
-  for (const size_t d : shape) {
-    if (d != 1) dims.push_back(d);
-  }
-  while (dims.size() < 2 && shape.size() >= 2) dims.insert(dims.begin(), 1);
-  THROW_CHECK_EQ(dims.size(), 2)
-      << "Wrong shape in " << path
-      << ": expected a single-channel map of shape (H, W).";
+  const std::vector<size_t> dims = NpyDims(header, path);
   const size_t height = dims[0];
   const size_t width = dims[1];
   THROW_CHECK(width > 0 && height > 0) << "Empty map in " << path;
@@ -391,6 +403,47 @@ Grid<float> ToInverseDepth(const Grid<float>& map, const MapKind kind) {
   return out;
 }
 
+namespace {
+
+// |s * value + t - target| / target of a (map value, target) sample.
+double RelativeResidual(double s, double t, const std::pair<double, double>& sample) {
+  return std::abs(s * sample.first + t - sample.second) / sample.second;
+}
+
+// Least squares on the inliers' relative residuals (each equation weighted
+// by 1/target), a few rounds, from the RANSAC estimate (s, t).
+void RefineAlignment(const std::vector<std::pair<double, double>>& samples,
+                     double inlier_threshold, double* best_s, double* best_t) {
+  for (int round = 0; round < 5; ++round) {
+    double saa = 0, sab = 0, sbb = 0, say = 0, sby = 0;
+    int count = 0;
+    for (const auto& sample : samples) {
+      if (RelativeResidual(*best_s, *best_t, sample) > inlier_threshold) {
+        continue;
+      }
+      const double w = 1.0 / sample.second;
+      const double a = sample.first * w;
+      const double b = w;
+      const double y = 1.0;  // target * w
+      saa += a * a;
+      sab += a * b;
+      sbb += b * b;
+      say += a * y;
+      sby += b * y;
+      ++count;
+    }
+    const double det = saa * sbb - sab * sab;
+    if (count < 2 || std::abs(det) <= 1e-300) break;
+    const double s = (say * sbb - sab * sby) / det;
+    const double t = (saa * sby - sab * say) / det;
+    if (!(s > 0) || !std::isfinite(t)) break;
+    *best_s = s;
+    *best_t = t;
+  }
+}
+
+}  // namespace
+
 Alignment AlignToPoints(const Grid<float>& inverse_depth,
                         const std::vector<DepthObservation>& points,
                         const int min_points,
@@ -408,14 +461,10 @@ Alignment AlignToPoints(const Grid<float>& inverse_depth,
   result.num_points = static_cast<int>(samples.size());
   if (result.num_points < std::max(2, min_points)) return result;
 
-  const auto relative_residual = [](double s, double t,
-                                    const std::pair<double, double>& sample) {
-    return std::abs(s * sample.first + t - sample.second) / sample.second;
-  };
   const auto count_inliers = [&](double s, double t) {
     int count = 0;
     for (const auto& sample : samples) {
-      count += relative_residual(s, t, sample) <= inlier_threshold;
+      count += RelativeResidual(s, t, sample) <= inlier_threshold;
     }
     return count;
   };
@@ -441,37 +490,11 @@ Alignment AlignToPoints(const Grid<float>& inverse_depth,
   }
   if (best_count < 2) return result;
 
-  // Least squares on relative residuals: weight each equation by 1/target.
-  for (int round = 0; round < 5; ++round) {
-    double saa = 0, sab = 0, sbb = 0, say = 0, sby = 0;
-    int count = 0;
-    for (const auto& sample : samples) {
-      if (relative_residual(best_s, best_t, sample) > inlier_threshold) {
-        continue;
-      }
-      const double w = 1.0 / sample.second;
-      const double a = sample.first * w;
-      const double b = w;
-      const double y = 1.0;  // target * w
-      saa += a * a;
-      sab += a * b;
-      sbb += b * b;
-      say += a * y;
-      sby += b * y;
-      ++count;
-    }
-    const double det = saa * sbb - sab * sab;
-    if (count < 2 || std::abs(det) <= 1e-300) break;
-    const double s = (say * sbb - sab * sby) / det;
-    const double t = (saa * sby - sab * say) / det;
-    if (!(s > 0) || !std::isfinite(t)) break;
-    best_s = s;
-    best_t = t;
-  }
+  RefineAlignment(samples, inlier_threshold, &best_s, &best_t);
 
   std::vector<double> residuals;
   for (const auto& sample : samples) {
-    const double r = relative_residual(best_s, best_t, sample);
+    const double r = RelativeResidual(best_s, best_t, sample);
     if (r <= inlier_threshold) residuals.push_back(r);
   }
   if (residuals.size() < 2) return result;

@@ -213,29 +213,29 @@ DvpPriorExtractor::DvpPriorExtractor(const DvpPriorOptions& options,
                                      std::string workspace_path)
     : options_(options), workspace_path_(std::move(workspace_path)) {}
 
-PriorExtractionSummary DvpPriorExtractor::Run() {
-  THROW_CHECK(options_.Check()) << "Invalid DvpPriors options.";
-  const fs::path root(workspace_path_);
-  const fs::path sparse = root / "sparse";
-  THROW_CHECK(fs::is_directory(sparse) && fs::is_directory(root / "images"))
-      << workspace_path_
+namespace {
+
+// The workspace's folders, checked; logs where the coarse depth comes from.
+Workspace OpenWorkspace(const DvpPriorOptions& options, const std::string& workspace_path) {
+  const fs::path root(workspace_path);
+  THROW_CHECK(fs::is_directory(root / "sparse") && fs::is_directory(root / "images"))
+      << workspace_path
       << " is not a COLMAP dense workspace: it needs images/ and sparse/ "
          "(run image_undistorter to make one).";
-
   Workspace workspace;
   workspace.images_dir = (root / "images").string();
-  workspace.mono_dir = options_.mono_depth_path.empty()
+  workspace.mono_dir = options.mono_depth_path.empty()
                            ? (root / "mono_depth").string()
-                           : options_.mono_depth_path;
+                           : options.mono_depth_path;
   workspace.depth_maps_dir = (root / "stereo" / "depth_maps").string();
-  workspace.priors_dir = PriorsDirectory(workspace_path_);
-  workspace.mono_kind = options_.mono_depth_type == "depth"
+  workspace.priors_dir = PriorsDirectory(workspace_path);
+  workspace.mono_kind = options.mono_depth_type == "depth"
                             ? MapKind::kDepth
                             : MapKind::kInverseDepth;
-  if (options_.coarse_depth_source.empty()) {
+  if (options.coarse_depth_source.empty()) {
     workspace.use_mono = fs::is_directory(workspace.mono_dir);
   } else {
-    workspace.use_mono = options_.coarse_depth_source == "mono";
+    workspace.use_mono = options.coarse_depth_source == "mono";
   }
   if (workspace.use_mono) {
     THROW_CHECK(fs::is_directory(workspace.mono_dir))
@@ -253,11 +253,14 @@ PriorExtractionSummary DvpPriorExtractor::Run() {
   LOG(INFO) << "Coarse depth: "
             << (workspace.use_mono
                     ? "monocular maps in " + workspace.mono_dir + " (" +
-                          options_.mono_depth_type + ")"
+                          options.mono_depth_type + ")"
                     : "depth maps in " + workspace.depth_maps_dir);
+  return workspace;
+}
 
-  Reconstruction reconstruction;
-  reconstruction.Read(sparse.string());
+// Image ids sorted by name, so that the progress lines come in a stable
+// order.
+std::vector<image_t> ImagesByName(const Reconstruction& reconstruction) {
   std::vector<image_t> image_ids;
   for (const auto& [image_id, image] : reconstruction.Images()) {
     image_ids.push_back(image_id);
@@ -265,6 +268,43 @@ PriorExtractionSummary DvpPriorExtractor::Run() {
   std::sort(image_ids.begin(), image_ids.end(), [&](image_t a, image_t b) {
     return reconstruction.Image(a).Name() < reconstruction.Image(b).Name();
   });
+  return image_ids;
+}
+
+// The progress line's account of one image's prior.
+std::string DescribePrior(const ImagePriorInput& input, const ImagePrior& prior) {
+  const HomogeneousAreas& areas = prior.areas;
+  size_t labelled = 0;
+  for (const int32_t label : areas.labels.data) labelled += label >= 0;
+  std::ostringstream line;
+  line << areas.num_dispersed << " regions > eta, " << areas.num_splits
+       << " splits, " << areas.num_merges << " merges, "
+       << areas.num_filtered << " px filtered -> " << areas.num_areas
+       << " areas (" << areas.num_reliable << " reliable), "
+       << Percent(static_cast<double>(labelled) / areas.labels.Size())
+       << " labelled; ";
+  if (input.metric) {
+    line << "metric depth maps";
+  } else if (prior.alignment.success) {
+    line << "aligned to " << prior.alignment.num_inliers << "/"
+         << prior.alignment.num_points << " SfM points (median residual "
+         << Percent(prior.alignment.median_residual) << ", scale "
+         << prior.alignment.scale << ", shift " << prior.alignment.shift
+         << ")";
+  } else {
+    line << "not aligned";
+  }
+  return line.str();
+}
+
+}  // namespace
+
+PriorExtractionSummary DvpPriorExtractor::Run() {
+  THROW_CHECK(options_.Check()) << "Invalid DvpPriors options.";
+  const Workspace workspace = OpenWorkspace(options_, workspace_path_);
+  Reconstruction reconstruction;
+  reconstruction.Read((fs::path(workspace_path_) / "sparse").string());
+  const std::vector<image_t> image_ids = ImagesByName(reconstruction);
 
   PriorExtractionSummary summary;
   summary.num_images = static_cast<int>(image_ids.size());
@@ -291,30 +331,10 @@ PriorExtractionSummary DvpPriorExtractor::Run() {
       const ImagePrior prior = ComputeImagePrior(input, options_);
       WriteImagePrior(workspace.priors_dir, name, prior, input.gray,
                       options_.write_previews);
-      const HomogeneousAreas& areas = prior.areas;
-      size_t labelled = 0;
-      for (const int32_t label : areas.labels.data) labelled += label >= 0;
-      std::ostringstream line;
-      line << areas.num_dispersed << " regions > eta, " << areas.num_splits
-           << " splits, " << areas.num_merges << " merges, "
-           << areas.num_filtered << " px filtered -> " << areas.num_areas
-           << " areas (" << areas.num_reliable << " reliable), "
-           << Percent(static_cast<double>(labelled) / areas.labels.Size())
-           << " labelled; ";
-      if (input.metric) {
-        line << "metric depth maps";
-      } else if (prior.alignment.success) {
-        line << "aligned to " << prior.alignment.num_inliers << "/"
-             << prior.alignment.num_points << " SfM points (median residual "
-             << Percent(prior.alignment.median_residual) << ", scale "
-             << prior.alignment.scale << ", shift " << prior.alignment.shift
-             << ")";
-      } else {
-        line << "not aligned";
-      }
+      const std::string line = DescribePrior(input, prior);
       std::lock_guard<std::mutex> lock(mutex);
       ++summary.num_written;
-      LOG(INFO) << progress() << line.str() << " in " << std::fixed
+      LOG(INFO) << progress() << line << " in " << std::fixed
                 << std::setprecision(1) << timer.ElapsedSeconds() << " s";
       if (!prior.warning.empty()) {
         LOG(WARNING) << "Image " << name << ": " << prior.warning << ".";

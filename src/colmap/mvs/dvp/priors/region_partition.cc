@@ -106,6 +106,40 @@ bool ResidualPartition(const std::vector<int>& pixels,
   return true;
 }
 
+namespace {
+
+// Two weighted clusters of block normals (spherical 2-means from the mean
+// and the normal farthest from it). False when one cluster empties.
+bool ClusterNormals(const std::vector<Eigen::Vector3d>& normals, const std::vector<double>& weights,
+                    std::vector<uint8_t>* assignment_out) {
+  Eigen::Vector3d centers[2];
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < normals.size(); ++i) mean += weights[i] * normals[i];
+  centers[0] = mean.normalized();
+  size_t farthest = 0;
+  for (size_t i = 1; i < normals.size(); ++i) {
+    if (normals[i].dot(centers[0]) < normals[farthest].dot(centers[0])) {
+      farthest = i;
+    }
+  }
+  centers[1] = normals[farthest];
+  std::vector<uint8_t>& assignment = *assignment_out;
+  assignment.assign(normals.size(), 0);
+  for (int round = 0; round < 10; ++round) {
+    Eigen::Vector3d sums[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+    for (size_t i = 0; i < normals.size(); ++i) {
+      assignment[i] = normals[i].dot(centers[1]) > normals[i].dot(centers[0]);
+      sums[assignment[i]] += weights[i] * normals[i];
+    }
+    if (sums[0].norm() == 0 || sums[1].norm() == 0) return false;
+    centers[0] = sums[0].normalized();
+    centers[1] = sums[1].normalized();
+  }
+  return true;
+}
+
+}  // namespace
+
 bool OrientationPartition(const std::vector<int>& pixels,
                           const Grid<float>& w,
                           const PinholeIntrinsics& intrinsics,
@@ -131,28 +165,8 @@ bool OrientationPartition(const std::vector<int>& pixels,
   }
   if (normals.size() < 2) return false;
 
-  Eigen::Vector3d centers[2];
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (size_t i = 0; i < normals.size(); ++i) mean += weights[i] * normals[i];
-  centers[0] = mean.normalized();
-  size_t farthest = 0;
-  for (size_t i = 1; i < normals.size(); ++i) {
-    if (normals[i].dot(centers[0]) < normals[farthest].dot(centers[0])) {
-      farthest = i;
-    }
-  }
-  centers[1] = normals[farthest];
-  std::vector<uint8_t> assignment(normals.size(), 0);
-  for (int round = 0; round < 10; ++round) {
-    Eigen::Vector3d sums[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-    for (size_t i = 0; i < normals.size(); ++i) {
-      assignment[i] = normals[i].dot(centers[1]) > normals[i].dot(centers[0]);
-      sums[assignment[i]] += weights[i] * normals[i];
-    }
-    if (sums[0].norm() == 0 || sums[1].norm() == 0) return false;
-    centers[0] = sums[0].normalized();
-    centers[1] = sums[1].normalized();
-  }
+  std::vector<uint8_t> assignment;
+  if (!ClusterNormals(normals, weights, &assignment)) return false;
 
   std::map<std::pair<int, int>, uint8_t> block_class;
   for (size_t i = 0; i < keys.size(); ++i) block_class[keys[i]] = assignment[i];

@@ -74,6 +74,63 @@ bool TotalLeastSquares(const std::vector<ScaledPoint>& points,
   return true;
 }
 
+// RANSAC over the scored points: the hypothesis with the most inliers
+// within `threshold`, stopping early once another is unlikely (0.1 %) to
+// find more. False when every sample was degenerate.
+bool RansacPlane(const std::vector<ScaledPoint>& points, const std::vector<int>& scored,
+                 double threshold, int max_iterations, uint32_t seed, ScaledPlane* best_out) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<size_t> pick(0, points.size() - 1);
+  ScaledPlane& best = *best_out;
+  int best_count = -1;
+  for (int it = 0; it < max_iterations; ++it) {
+    ScaledPlane hypothesis;
+    if (!PlaneThrough(points[pick(rng)], points[pick(rng)], points[pick(rng)],
+                      &hypothesis)) {
+      continue;
+    }
+    int count = 0;
+    for (const int i : scored) {
+      count += hypothesis.Distance(points[i].x, points[i].y, points[i].d) <=
+               threshold;
+    }
+    if (count > best_count) {
+      best_count = count;
+      best = hypothesis;
+      // Stop once another hypothesis is unlikely (0.1 %) to find more
+      // inliers than this one.
+      const double ratio = static_cast<double>(count) / scored.size();
+      const double all_inliers = ratio * ratio * ratio;
+      if (all_inliers >= 1.0) break;
+      if (all_inliers > 0) {
+        const double needed = std::log(0.001) / std::log(1.0 - all_inliers);
+        max_iterations = std::min(
+            max_iterations, static_cast<int>(std::ceil(needed)) + it + 1);
+      }
+    }
+  }
+  return best_count >= 0;
+}
+
+// The refit takes pixels within a wider band than the inlier threshold: on
+// a monocular map that bends a plane by a few percent, the pixels within
+// the threshold form a narrow strip along which the plane may tilt almost
+// freely, so a refit to them alone gives unstable normals.
+void RefitInBand(const std::vector<ScaledPoint>& points, double threshold, ScaledPlane* best) {
+  for (int round = 0; round < 3; ++round) {
+    std::vector<int> inliers;
+    for (size_t i = 0; i < points.size(); ++i) {
+      if (best->Distance(points[i].x, points[i].y, points[i].d) <=
+          kRefitBand * threshold) {
+        inliers.push_back(static_cast<int>(i));
+      }
+    }
+    ScaledPlane refined;
+    if (!TotalLeastSquares(points, inliers, &refined)) break;
+    *best = refined;
+  }
+}
+
 }  // namespace
 
 double RegionPlane::Distance(const double x,
@@ -138,61 +195,16 @@ RegionPlane FitRegionPlane(const Grid<float>& inverse_depth,
   }
 
   const double threshold = options.inlier_threshold;
-  std::mt19937 rng(static_cast<uint32_t>(valid.size() * 2654435761u) ^
-                   static_cast<uint32_t>(valid.front()));
-  std::uniform_int_distribution<size_t> pick(0, points.size() - 1);
+  const uint32_t seed = static_cast<uint32_t>(valid.size() * 2654435761u) ^
+                        static_cast<uint32_t>(valid.front());
   ScaledPlane best;
-  int best_count = -1;
-  int max_iterations = options.max_iterations;
-  for (int it = 0; it < max_iterations; ++it) {
-    ScaledPlane hypothesis;
-    if (!PlaneThrough(points[pick(rng)], points[pick(rng)], points[pick(rng)],
-                      &hypothesis)) {
-      continue;
-    }
-    int count = 0;
-    for (const int i : scored) {
-      count += hypothesis.Distance(points[i].x, points[i].y, points[i].d) <=
-               threshold;
-    }
-    if (count > best_count) {
-      best_count = count;
-      best = hypothesis;
-      // Stop once another hypothesis is unlikely (0.1 %) to find more
-      // inliers than this one.
-      const double ratio = static_cast<double>(count) / scored.size();
-      const double all_inliers = ratio * ratio * ratio;
-      if (all_inliers >= 1.0) break;
-      if (all_inliers > 0) {
-        const double needed = std::log(0.001) / std::log(1.0 - all_inliers);
-        max_iterations = std::min(
-            max_iterations, static_cast<int>(std::ceil(needed)) + it + 1);
-      }
-    }
-  }
-  if (best_count < 0) {
+  if (!RansacPlane(points, scored, threshold, options.max_iterations, seed, &best)) {
     // Only degenerate samples (e.g. a one-pixel-wide region): fit all.
     std::vector<int> all(points.size());
     for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
     if (!TotalLeastSquares(points, all, &best)) return plane;
   }
-
-  // The refit takes pixels within a wider band than the inlier threshold: on
-  // a monocular map that bends a plane by a few percent, the pixels within
-  // the threshold form a narrow strip along which the plane may tilt almost
-  // freely, so a refit to them alone gives unstable normals.
-  for (int round = 0; round < 3; ++round) {
-    std::vector<int> inliers;
-    for (size_t i = 0; i < points.size(); ++i) {
-      if (best.Distance(points[i].x, points[i].y, points[i].d) <=
-          kRefitBand * threshold) {
-        inliers.push_back(static_cast<int>(i));
-      }
-    }
-    ScaledPlane refined;
-    if (!TotalLeastSquares(points, inliers, &refined)) break;
-    best = refined;
-  }
+  RefitInBand(points, threshold, &best);
 
   plane.valid = true;
   plane.scale = scale;
