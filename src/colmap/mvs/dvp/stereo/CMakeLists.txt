@@ -19,6 +19,9 @@ if(DVP_TESTS_ENABLED)
   dvp_add_test(dvp_stereo_work_queue_test
     SRCS work_queue_test.cc
     LINK_LIBS colmap_dvp_stereo)
+  dvp_add_test(dvp_patch_match_options_test
+    SRCS patch_match_options_test.cc
+    LINK_LIBS colmap_dvp_stereo)
   dvp_add_test(dvp_patch_match_test
     SRCS patch_match_controller_test.cc
     LINK_LIBS colmap_dvp_stereo colmap_scene)
