@@ -92,7 +92,7 @@ def scene_path(scene, args):
 def render_scene(scene, path, args):
     if (path / "gt" / "scene.json").is_file():
         return 0  # scene.json is written last: the scene is complete
-    command = [str(args.make_scene)] + scene.args + [
+    command = [str(args.make_scene)] + scene.args + args.gen_flags + [
         "--output_path", str(path)]
     print("== render %s: %s" % (scene.name, " ".join(command)), flush=True)
     if args.dry_run:
@@ -346,6 +346,10 @@ def parse_args(argv):
                         default=rb.REPO_ROOT / "build" / "bin" / "dvp_evaluate")
     parser.add_argument("--make_scene", type=Path,
                         default=rb.REPO_ROOT / "build" / "bin" / "dvp_make_scene")
+    parser.add_argument("--gen_flags", type=shlex.split, default=[],
+                        help="dvp_make_scene flags appended to every "
+                        "generated scene's, e.g. '--width 256 --height 160' "
+                        "for a suite the CPU backend runs in minutes")
     parser.add_argument("--gpu_index", type=int, default=-1)
     parser.add_argument("--num_preview_views", type=int, default=2)
     parser.add_argument("--jobs", type=int, default=1,

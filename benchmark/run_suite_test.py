@@ -166,13 +166,16 @@ class WholeSuiteTest(unittest.TestCase):
                     "--colmap", str(tools["colmap"]),
                     "--evaluate", str(tools["dvp_evaluate"]),
                     "--make_scene", str(tools["dvp_make_scene"]),
-                    "--method", "stock=stock", "--method", "s2=stock"]
+                    "--method", "stock=stock", "--method", "s2=stock",
+                    "--gen_flags", "--width 64 --height 40"]
             out, err = io.StringIO(), io.StringIO()
             with redirect_stdout(out), redirect_stderr(err):
                 code = rs.main(argv + ["--jobs", "2"])  # scenes in parallel
             self.assertEqual(code, 0, err.getvalue())
             renders = (root / "bin" / "renders.txt").read_text().splitlines()
             self.assertEqual(len(renders), 2)
+            self.assertIn("--seed 1 --width 64 --height 40 --output_path",
+                          renders[0] + renders[1])
             report = json.loads((root / "out" / "suite.json").read_text())
             self.assertEqual(sorted(report["table"]), ["x", "y"])
             self.assertAlmostEqual(

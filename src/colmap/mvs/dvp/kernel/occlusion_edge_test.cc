@@ -56,7 +56,7 @@ struct BoardBeforeWall {
     problem.params.depth_min = 1.0f;
     problem.params.depth_max = 5.0f;
     problem.params.anchor_max_radius = kWidth / 2;
-    problem.num_iterations = 5;
+    problem.params.num_iterations = 5;
   }
 
   HostImage Render(const Rigid& T, HostImage* depth) const {

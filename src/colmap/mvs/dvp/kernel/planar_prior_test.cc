@@ -70,7 +70,7 @@ struct PosterWall {
     problem.params.depth_min = 1.0f;
     problem.params.depth_max = 4.0f;
     problem.params.anchor_max_radius = kWidth / 2;
-    problem.num_iterations = 5;
+    problem.params.num_iterations = 5;
     mono_error_ = mono_error;
   }
 

@@ -1,7 +1,7 @@
 // The controller on a small workspace written here (three views of a
 // textured plane): outputs in COLMAP's format, resume, and clear errors for
 // bad input that name the file.
-#include "colmap/mvs/dvp/kernel/dvp_patch_match.h"
+#include "colmap/mvs/dvp/stereo/patch_match_controller.h"
 
 #include <algorithm>
 #include <chrono>
@@ -57,7 +57,7 @@ class DvpPatchMatchTest : public ::testing::Test {
         }
       const std::string name = "view" + std::to_string(i) + ".png";
       ASSERT_TRUE(bitmap.Write((root_ / "images" / name).string()));
-      Image image;
+      colmap::Image image;  // the sparse model's, not mvs::Image
       image.SetImageId(i + 1);
       image.SetCameraId(1);
       image.SetName(name);
@@ -87,9 +87,9 @@ class DvpPatchMatchTest : public ::testing::Test {
     }
     rec.WriteBinary((root_ / "sparse").string());
     options_.backend = "cpu";
-    options_.num_iterations = 2;
+    options_.kernel.num_iterations = 2;
     options_.num_geom_passes = 1;
-    options_.anchor_max_radius = 30;
+    options_.kernel.anchor_max_radius = 30;
   }
   void TearDown() override { fs::remove_all(root_); }
 
@@ -211,12 +211,12 @@ TEST_F(DvpPatchMatchTest, UnknownImageInConfigIsNamed) {
 }
 
 TEST_F(DvpPatchMatchTest, InvalidOptionsAreRejectedWithTheirName) {
-  options_.lambda = 1.5;
+  options_.kernel.lambda = 1.5;
   EXPECT_NE(RunAndCatch().find("DvpPatchMatchStereo.lambda"), std::string::npos);
-  options_.lambda = 0.25;
-  options_.anchor_outside_source = 3;
+  options_.kernel.lambda = 0.25;
+  options_.kernel.anchor_outside_source = 3;
   EXPECT_NE(RunAndCatch().find("DvpPatchMatchStereo.anchor_outside_source"), std::string::npos);
-  options_.anchor_outside_source = 0;
+  options_.kernel.anchor_outside_source = 0;
   options_.backend = "gpu";
   EXPECT_NE(RunAndCatch().find("DvpPatchMatchStereo.backend"), std::string::npos);
 }

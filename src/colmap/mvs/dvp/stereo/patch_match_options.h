@@ -1,0 +1,70 @@
+// Options of `colmap dvp_patch_match_stereo` (--DvpPatchMatchStereo.xxx).
+// Defaults are the paper's parameters where it gives them, else APD-MVS's
+// or COLMAP's. The kernel's parameters and their defaults live in
+// KernelParams only (pass_context.h); this struct holds them as `kernel` and
+// adds what the controller decides: workspace, schedule, priors, and the
+// switches of the paper's ablations over several kernel parameters.
+#pragma once
+
+#include <string>
+
+#include "colmap/mvs/dvp/kernel/pass_context.h"
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+
+struct DvpPatchMatchOptions {
+  // Workspace, as in PatchMatchStereo.
+  int max_image_size = -1;
+  std::string gpu_index = "-1";   // comma-separated; -1: all GPUs
+  std::string backend = "auto";   // auto (CUDA if present, else CPU) | cuda | cpu
+  int num_threads = -1;           // CPU backend threads; -1: all cores
+  // GB of images kept in memory, as in PatchMatchStereo. Not used yet: a run
+  // keeps all its images in memory; bounding that is the scale issue's work.
+  double cache_size = 32.0;
+
+  // Schedule: coarse to fine; each scale runs one photometric pass, then
+  // num_geom_passes geometric passes (when geom_consistency), then the filter.
+  int num_scales = -1;            // -1: until the coarsest long side <= coarsest_max_size
+  int coarsest_max_size = 1000;
+  bool geom_consistency = true;
+  int num_geom_passes = 2;
+
+  // The paper's ablation switches; off turns off all their kernel parts.
+  bool cross_view_prior = true;  // visibility_restoration, visibility_aware_anchors (w/o Cro.)
+  bool geometry_prior = true;    // the normal_aggregation_* and epipolar_depth_intervals (w/o Geo.)
+
+  // The refinement's normal perturbation in degrees (KernelParams takes radians).
+  double normal_perturbation_deg = kNormalPerturbationDeg;
+
+  // The planar prior's normal tolerance in degrees (KernelParams takes radians).
+  double planar_prior_normal_sigma_deg = kPlanarPriorNormalSigmaDeg;
+
+  // Priors (colmap dvp_prior_extractor): <workspace>/stereo/dvp_priors unless set.
+  std::string prior_path;
+  bool init_from_prior_depth = false;
+
+  // Problems whose outputs exist are skipped unless this is set.
+  bool overwrite = false;
+
+  // Every other option: the parameters of a pass, with their defaults.
+  KernelParams kernel;
+
+  // Throws std::invalid_argument naming the option and the valid range.
+  void Check() const;
+
+  // `kernel` with the switches and the perturbation applied (the depth range,
+  // anchor radius and per-pass fields are the controller's to fill in).
+  KernelParams ToKernelParams() const;
+
+  // Which prior maps a run reads: the labels (edge-aligned anchors,
+  // area-aware patches, the planar prior) and the aligned monocular depth
+  // (init_from_prior_depth, the planar prior).
+  bool NeedsLabels() const;
+  bool NeedsPriorDepth() const;
+};
+
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap
