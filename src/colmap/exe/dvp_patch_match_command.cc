@@ -93,6 +93,8 @@ void AddPriorAndFilterOptions(OptionManager* options, mvs::dvp::DvpPatchMatchOpt
   options->AddDefaultOption(p + "prior_path", &o->prior_path,
                             "Priors of dvp_prior_extractor; empty: <workspace>/stereo/dvp_priors");
   options->AddDefaultOption(p + "init_from_prior_depth", &o->init_from_prior_depth);
+  options->AddDefaultOption(p + "paper_configuration", &o->paper_configuration,
+                            "The paper's configuration: our components beyond it off");
   options->AddDefaultOption(p + "overwrite", &o->overwrite,
                             "Recompute problems whose outputs exist (default: skip them)");
 }

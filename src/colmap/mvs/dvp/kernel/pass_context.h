@@ -68,6 +68,9 @@ enum AnchorOutsideSource : int {
 constexpr float kNormalPerturbationDeg = 15.0f;
 // The planar prior's normal tolerance, likewise (planar_prior_normal_sigma_deg).
 constexpr float kPlanarPriorNormalSigmaDeg = 15.0f;
+// The final filter's consistent-view minimum of the paper's code (APD-MVS),
+// kept by DvpPatchMatchOptions::paper_configuration.
+constexpr int kPaperFilterMinConsistentViews = 1;
 
 // Every parameter of a pass and its default, the single home of both: the
 // command's --DvpPatchMatchStereo.<name> options bind to these fields
@@ -162,7 +165,7 @@ struct KernelParams {
   float filter_max_cost = 0.8f;
   float filter_max_reproj_error = 1.0f;  // [filter_geom_consistency_max_error]
   float filter_max_rel_depth_diff = 0.01f;
-  int filter_min_consistent_views = 1;   // [filter_min_num_consistent]
+  int filter_min_consistent_views = kPaperFilterMinConsistentViews;   // [filter_min_num_consistent]
 };
 
 struct PassContext {

@@ -98,16 +98,23 @@ KernelParams DvpPatchMatchOptions::ToKernelParams() const {
   p.epipolar_depth_intervals = geometry_prior && kernel.epipolar_depth_intervals;
   p.normal_perturbation = static_cast<float>(DegToRad(normal_perturbation_deg));
   p.planar_prior_normal_sigma = static_cast<float>(DegToRad(planar_prior_normal_sigma_deg));
+  if (paper_configuration) {
+    p.anchor_area_fallback = false;
+    p.area_aware_patches = false;
+    p.planar_prior_weight = 0.0f;
+    p.filter_min_consistent_views = kPaperFilterMinConsistentViews;
+  }
   return p;
 }
 
 bool DvpPatchMatchOptions::NeedsLabels() const {
-  return (kernel.use_anchors && kernel.edge_aligned_anchors) || kernel.area_aware_patches ||
-         kernel.planar_prior_weight > 0;
+  const KernelParams p = ToKernelParams();
+  return (p.use_anchors && p.edge_aligned_anchors) || p.area_aware_patches ||
+         p.planar_prior_weight > 0;
 }
 
 bool DvpPatchMatchOptions::NeedsPriorDepth() const {
-  return init_from_prior_depth || kernel.planar_prior_weight > 0;
+  return init_from_prior_depth || ToKernelParams().planar_prior_weight > 0;
 }
 
 }  // namespace dvp

@@ -48,6 +48,12 @@ struct DvpPatchMatchOptions {
   // Problems whose outputs exist are skipped unless this is set.
   bool overwrite = false;
 
+  // The paper's configuration, one switch away from the defaults: every
+  // component of ours beyond the paper off (anchor_area_fallback,
+  // area_aware_patches, planar_prior_weight) and the filter as the paper's
+  // code has it (filter_min_num_consistent 1), whatever those options say.
+  bool paper_configuration = false;
+
   // Every other option: the parameters of a pass, with their defaults.
   KernelParams kernel;
 

@@ -56,6 +56,29 @@ TEST(DvpPatchMatchOptions, NormalPerturbationIsGivenInDegrees) {
   EXPECT_NEAR(options.ToKernelParams().normal_perturbation, DegToRad(30.0), 1e-6);
 }
 
+TEST(DvpPatchMatchOptions, PaperConfigurationTurnsOurComponentsOff) {
+  DvpPatchMatchOptions options;
+  options.kernel.anchor_area_fallback = true;
+  options.kernel.area_aware_patches = true;
+  options.kernel.planar_prior_weight = 0.2f;
+  options.kernel.filter_min_consistent_views = 2;
+  EXPECT_TRUE(options.NeedsLabels());
+  EXPECT_TRUE(options.NeedsPriorDepth());
+  KernelParams p = options.ToKernelParams();
+  EXPECT_TRUE(p.anchor_area_fallback && p.area_aware_patches);
+  EXPECT_EQ(p.planar_prior_weight, 0.2f);
+  options.paper_configuration = true;
+  p = options.ToKernelParams();
+  EXPECT_FALSE(p.anchor_area_fallback || p.area_aware_patches);
+  EXPECT_EQ(p.planar_prior_weight, 0.0f);
+  EXPECT_EQ(p.filter_min_consistent_views, 1);
+  // The paper's own components stay as the options say.
+  EXPECT_TRUE(p.edge_aligned_anchors && p.visibility_aware_anchors);
+  EXPECT_FALSE(options.NeedsPriorDepth());
+  options.kernel.edge_aligned_anchors = false;
+  EXPECT_FALSE(options.NeedsLabels());
+}
+
 TEST(DvpPatchMatchOptions, ErrorsNameTheOptionNotTheField) {
   DvpPatchMatchOptions options;
   options.kernel.patch_radius = 0;
