@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 # colmap-dvp's front door: installs what is missing, builds, and runs.
 #
 #   ./dvp.sh demo     generate the tiny scene, run the dense pipeline on it,
@@ -82,5 +83,5 @@ case "${1:-}" in
   test) shift; run_tests "$@" ;;
   demo) shift; build; exec "$here/benchmark/demo.sh" "$build_dir" "$@" ;;
   bundle) build; cmake --build "$build_dir" --target bundle ;;
-  *) sed -n '2,15p' "$0"; exit 2 ;;
+  *) sed -n '3,16p' "$0"; exit 2 ;;
 esac

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 # The demo (README command 1): renders the tiny benchmark scene, runs the
 # dense pipeline on it (the DVP commands; stock patch_match_stereo beside
 # them when a GPU is present) and prints the evaluation table.

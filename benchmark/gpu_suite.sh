@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 # Runs the benchmark suite on a GPU node from the bundle and leaves compact
 # results (tables, per-method result.json, a few previews) in one tarball.
 #

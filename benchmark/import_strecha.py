@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 """Turns one Strecha scene into a COLMAP dense workspace with KNOWN poses.
 
     python3 benchmark/import_strecha.py --scene /work/shared/data/strecha/entry-P10 \

@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
+# Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 """Tests of import_strecha.py without colmap: Strecha camera parsing and
 conversion to COLMAP's world-to-camera poses, the text model it writes,
 the binary model and database readers, scene checks and the statistics.
 Standard library only: python3 -m unittest benchmark/import_strecha_test.py"""
 
+import os
 import math
 import random
 import sqlite3
@@ -420,7 +422,11 @@ class SceneTest(unittest.TestCase):
         self.assertFalse(si.shares_intrinsics(si.load_scene(self.scene)))
 
 
-STRECHA = Path("/work/shared/data/strecha")
+# The scenes beside the checkout (../shared, as on our machines), or where
+# DVP_STRECHA_DIR says.
+STRECHA = Path(os.environ.get(
+    "DVP_STRECHA_DIR",
+    Path(__file__).resolve().parent.parent.parent / "shared" / "data" / "strecha"))
 
 
 @unittest.skipUnless((STRECHA / "entry-P10").is_dir(), "no Strecha data")

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 """Runs stock COLMAP and DVP-MVS flag sets side by side on one scene.
 
 Each method gets its own copy of the scene's dense workspace, runs its

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 """Tests of run_benchmark.py: method parsing, presets, output parsing, and a
 whole run against a fake colmap and a fake dvp_evaluate. Standard library
 only: python3 -m unittest benchmark/run_benchmark_test.py"""

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 """Runs stock COLMAP and DVP-MVS methods over a suite of scenes and prints
 one table: per scene and method, then the mean and the minimum of each
 method minus the baseline (stock).

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 """Tests of run_suite.py and of the runner's bootstrap for scenes without
 monocular depth. Standard library only:
 python3 -m unittest benchmark/run_suite_test.py"""

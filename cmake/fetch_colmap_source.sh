@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 # Obtains the COLMAP 3.10 release tarball into a cache folder and prints its path.
 #
 # Order (the first that yields a tarball with the pinned checksum wins):

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 """End-to-end test of the DVP pipeline on the CPU backend (issue: kernel).
 
 Renders the `tiny` benchmark scene, runs dvp_prior_extractor +

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Regression test for patches/0001-undistorter-rescale-undistorted-cameras.
 //
 // COLMAP 3.10's image_undistorter --max_image_size resized the images of

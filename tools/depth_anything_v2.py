@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 """Monocular depth for colmap-dvp's depth-edge aligned prior.
 
 Runs Depth Anything V2 (through Hugging Face transformers) over the images of

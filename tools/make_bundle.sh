@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 # Makes a self-contained tarball for GPU nodes that lack development packages:
 # colmap (with the dvp commands), our test and benchmark executables, every
 # non-glibc shared library they load, and a launcher that sets the library path.

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // ETH3D-style point-cloud metrics. Per tolerance t:
 //   accuracy      share of reconstructed points within t of the GT cloud,
 //   completeness  share of GT points within t of the reconstruction,

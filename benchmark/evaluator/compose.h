@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // The side-by-side sheet: one column per method (after a reference column),
 // two rows per view.
 //   With GT:    [GT depth | A depth | B depth ...]

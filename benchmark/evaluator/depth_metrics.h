@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Per-view depth-map metrics against GT depth, at GT resolution (a smaller
 // estimate, from max_image_size, is sampled at the nearest pixel).
 // Percentages, over:

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // dvp_evaluate: scores a dense workspace against a generated scene's GT (or,
 // without GT, by view consistency), and draws side-by-side previews.
 // Run with --help for the flags.

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // The evaluation of one method's dense workspace against a scene: cloud
 // metrics of the fused cloud, per-view depth-map metrics and textureless
 // completeness where the scene has gt/, and the GT-free view consistency

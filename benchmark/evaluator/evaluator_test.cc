@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // End to end: a two-view scene written to disk the way dvp_make_scene and
 // patch_match_stereo write theirs, evaluated through Evaluate() and
 // ComposeSideBySide().

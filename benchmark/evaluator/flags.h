@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Command-line flags of the form `--name value` or `--name=value`; a flag
 // may repeat (e.g. --method). Unknown flags are errors, so a typo never
 // silently falls back to a default.

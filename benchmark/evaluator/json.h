@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // A small JSON document builder for the evaluator's report (objects keep
 // insertion order so the report reads top-down). Non-finite numbers are
 // written as null.

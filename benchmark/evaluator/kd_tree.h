@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Exact nearest-neighbour distances in 3D for the cloud metrics. A kd-tree
 // rather than a hash grid because the tolerances span 1 cm to 50 cm: one
 // grid cell size cannot suit both ends.

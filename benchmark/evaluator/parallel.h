@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Splits [0, num_items) into contiguous chunks run on plain std::threads.
 #pragma once
 

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Point clouds as PLY files: the GT cloud of a generated scene and the fused
 // cloud of `colmap stereo_fusion`.
 #pragma once

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Colour PNG previews of depth and error maps, and the side-by-side sheet
 // (one column per method, a depth row and an error row per view).
 //

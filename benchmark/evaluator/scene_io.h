@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // What the evaluator reads from a scene or a COLMAP dense workspace:
 // the views (cameras and poses of the sparse model), depth/normal maps in
 // COLMAP's Mat format, 8-bit masks, and the view pairs of patch-match.cfg.

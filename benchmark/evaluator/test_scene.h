@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Test fixture geometry: PINHOLE 64 x 48 views with focal length 50 and
 // identity rotation at (x, 0, 0), looking at the plane z = 2. A world point
 // (x, y, 2) lands in the view at x0 on column 25 * (x - x0) + 32, so views

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Which GT points lie on textureless surfaces. A GT point is textureless
 // when, among the GT views that see it (it projects inside the view and its
 // camera depth is within max_relative_depth of the GT depth map there), at

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Metrics that need no ground truth, for real scenes (and reported on
 // generated ones too):
 //   coverage   share of a map's pixels with a valid depth;

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Where the evaluator finds things. A scene is a COLMAP dense workspace
 // plus gt/ (written by dvp_make_scene); a method's output is a dense
 // workspace with stereo/depth_maps and, after stereo_fusion, fused.ply.

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Calibrated pinhole views of a person walking the room: stations in front
 // of the interesting objects, each with a few views side by side.
 #pragma once

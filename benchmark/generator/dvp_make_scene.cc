@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // dvp_make_scene: renders a synthetic indoor benchmark scene as a COLMAP
 // dense workspace with ground truth. See --help.
 #include "benchmark/generator/scene_generator.h"

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // End-to-end checks of dvp_make_scene on the tiny preset: the files are
 // read back with COLMAP's own readers and compared with the analytic scene.
 #include "benchmark/generator/room_layout.h"

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Dense ground-truth point cloud: every surface point some view sees, thinned
 // to one point per voxel.
 #pragma once

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Minimal pretty-printing JSON writer with locale-independent, fixed
 // number formatting, so the same values always give the same bytes.
 #pragma once

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Surface albedo models: near-uniform paint for the room and strong
 // procedural patterns for furniture and posters.
 #pragma once

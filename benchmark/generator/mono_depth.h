@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Simulated monocular depth that behaves like Depth Anything V2's relative
 // output: affine-invariant inverse depth, smooth low-frequency distortion,
 // soft edges, a little noise, at the network's own resolution.

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Analytic shapes: ray intersection and closest-surface queries.
 //
 // Intersection (for rendering) and the surface queries (for checking the

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Deterministic random numbers for the scene generator.
 //
 // Every random quantity is derived from the user's seed through fixed-width

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Ray casts one view: the 8-bit image and its ground-truth maps.
 #pragma once
 

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Builds the indoor room of a preset: textureless walls, floor and ceiling;
 // textured furniture and posters; thin table legs and a pole; a ramp; a
 // column and a sphere; a point light that casts shadows.

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // The analytic room: objects, materials, the light, and the queries the
 // renderer and the sparse-point selection need.
 #pragma once

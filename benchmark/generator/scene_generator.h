@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Writes a complete synthetic COLMAP dense workspace with ground truth.
 //
 // Layout under options.output_path (<name> = image name, "view_000.png";

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Options of the benchmark scene generator and their command-line form.
 #pragma once
 

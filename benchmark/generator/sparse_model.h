@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // The sparse model SfM would have produced: exact poses and intrinsics, and
 // 3D points with tracks only where features are findable.
 #pragma once

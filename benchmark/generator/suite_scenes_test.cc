@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // The suite's scene variations: layouts, camera paths and monocular errors
 // do what their options promise, checked on the analytic scene without
 // rendering.

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Atomic writers for the files of a workspace: each file is written to
 // `<path>.tmp` and renamed into place, so a crash never leaves a
 // half-written file under its final name.

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // colmap-dvp's command-line entry points, registered into COLMAP's `colmap`
 // executable by patches/0002-register-dvp-commands.patch.
 #pragma once

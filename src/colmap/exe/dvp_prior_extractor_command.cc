@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 #include "colmap/exe/dvp_prior_extractor_command.h"
 
 #include "colmap/controllers/option_manager.h"

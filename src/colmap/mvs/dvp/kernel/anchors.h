@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Deformable PatchMatch: reliable/unreliable pixels, the anchor search, the
 // depth-edge filter S' = {s in S | s in R_p}, and the plane through the
 // anchors.

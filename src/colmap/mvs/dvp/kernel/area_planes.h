@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // The planar prior's monocular part: each homogeneous area's plane in the
 // aligned monocular depth, for the kernel to try and to pull unreliable
 // pixels towards (KernelParams::planar_prior_weight).

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // The interface between the controller and the two backends (CUDA, CPU):
 // one PatchMatch pass over one reference image at one scale.
 #pragma once

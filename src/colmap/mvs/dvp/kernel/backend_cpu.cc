@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // The CPU backend: the pass schedule as OpenMP loops over the shared
 // per-pixel code. It is the fallback for machines without CUDA and the
 // reference the CUDA backend is compared with.

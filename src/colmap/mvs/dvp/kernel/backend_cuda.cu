@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // The CUDA backend: thin launchers of the shared per-pixel code, one thread a
 // pixel. Device-only tuning belongs here, behind the shared core.
 #include <cuda_runtime.h>

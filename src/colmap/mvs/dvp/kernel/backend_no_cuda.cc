@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Stand-in for the CUDA backend in builds without CUDA.
 #include <stdexcept>
 

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // One pass of each backend on an analytic scene: a slanted textured plane
 // seen by a reference and two source cameras.
 #include <gtest/gtest.h>

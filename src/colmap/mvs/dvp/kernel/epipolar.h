@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Two-view geometry of a reference pixel: where its depth hypothesis lands
 // in a source view, which depth moves that point a given number of pixels
 // along the epipolar line, and the forward-backward reprojection error.

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Geometry-driven propagation and refinement (the paper's last section):
 // normals restricted to the hemisphere that every camera seeing the point
 // allows, and depth intervals from fixed pixel steps along every visible

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // The photometric matching cost: 1 - NCC with bilateral-weighted covariance
 // (as in COLMAP), over a patch of the reference image warped into a source
 // image by the plane-induced homography.

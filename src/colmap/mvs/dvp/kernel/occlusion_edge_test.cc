@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Failure (c) of the suite issue, at small size on the CPU backend: a
 // textured board in front of a plain wall. A wall pixel beside the board's
 // edge has no texture of its own, so its patch matches best at the board's

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // What one PatchMatch pass over one reference image sees: the reference and
 // source views at the current scale, the per-pixel state, and the parameters.
 // Plain structs of pointers, so that the same struct describes device memory

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // The order of the steps of one pass, written once for both backends. An
 // executor provides Init, Classify, SearchAnchors, Update and Filter over all
 // pixels (Update over one checkerboard colour).

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Per-pixel geometry shared by the CUDA and the CPU backends: small vector
 // types, cameras, plane hypotheses, the plane-induced homography, bilinear
 // sampling and a counter-based random number generator.

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // One PatchMatch step of one reference pixel: gather hypotheses (the current
 // one, the adaptive-checkerboard candidates, the anchor plane), score them in
 // every source view with the (deformable) matching cost, select views,
@@ -295,31 +296,98 @@ DVP_HD float PriorPenalty(const KernelParams& p, const Plane& prior, const Plane
   return p.planar_prior_weight * (1.0f - expf(-0.5f * (ed * ed + en2)));
 }
 
+// The hypotheses of one update: the current plane, the propagation
+// candidates [*first, *last), the anchor plane and the area's prior plane.
+DVP_HD int GatherHypotheses(const PassContext& ctx, int x, int y, const Plane& prior, Plane* hyps,
+                            int* first, int* last) {
+  const int idx = PixelIndex(ctx, x, y);
+  const KernelParams& p = ctx.params;
+  int num_hyps = 0;
+  hyps[num_hyps++] = ctx.state.planes[idx];
+  *first = num_hyps;
+  num_hyps += PropagationCandidates(ctx, x, y, hyps + num_hyps);
+  *last = num_hyps;
+  if (p.use_anchors && ctx.state.anchor_planes[idx].depth > 0) {
+    hyps[num_hyps++] = ctx.state.anchor_planes[idx];
+  }
+  if (prior.depth > 0 && ctx.state.area_planes != nullptr &&
+      ctx.state.area_planes[idx].depth > 0 && InDepthRange(p, ctx.state.area_planes[idx].depth)) {
+    hyps[num_hyps++] = ctx.state.area_planes[idx];
+  }
+  return num_hyps;
+}
+
+// The best plane of an update so far: its photometric cost, and its score
+// (cost plus the prior's penalty), which hypotheses compete on.
+struct BestPlane {
+  Plane plane;
+  float cost = 0;
+  float score = 0;
+};
+
+// Refinement: random and perturbed depths and normals around the best.
+// With the geometry prior, normals stay in the visible hemisphere and the
+// perturbed depth comes from the epipolar depth intervals instead of a
+// fixed ratio.
+DVP_HD void RefineBest(const PassContext& ctx, const PatchSet& ps, int x, int y, uint32_t mask,
+                       const float* weights, const Plane& prior, Rng* rng, BestPlane* best) {
+  const KernelParams& p = ctx.params;
+  const float u = static_cast<float>(x), v = static_cast<float>(y);
+  const Vec3 ray = PixelRay(ctx.K, u, v);
+  const Plane plane = best->plane;
+  const float angle = p.normal_perturbation / static_cast<float>(1 << (p.iteration < 8 ? p.iteration : 8));
+  const float rand_depth = RandomDepth(p, rng);
+  const Vec3 X = plane.depth * ray;
+  const bool constrain_normals = p.normal_aggregation_refinement;
+  const Vec3 rand_normal =
+      constrain_normals ? SampleVisibleNormal(ctx, rng, X, mask) : RandomFacingNormal(rng, ray);
+  float pert_depth = plane.depth * (1.0f + p.depth_perturbation * (2.0f * rng->Uniform() - 1.0f));
+  DepthIntervals intervals;
+  if (p.epipolar_depth_intervals &&
+      EpipolarDepthIntervals(ctx, u, v, plane.depth, mask, p.interval_alpha, p.interval_beta,
+                             p.interval_mu, &intervals)) {
+    const float t = rng->Uniform();
+    pert_depth = rng->Uniform() < 0.5f
+                     ? intervals.left_min + t * (intervals.left_max - intervals.left_min)
+                     : intervals.right_min + t * (intervals.right_max - intervals.right_min);
+  }
+  if (!InDepthRange(p, pert_depth)) pert_depth = plane.depth;
+  Vec3 pert_normal = PerturbNormal(rng, plane.n, angle, ray);
+  if (constrain_normals && !NormalFacesViews(ctx, pert_normal, X, mask)) {
+    pert_normal = NormalFacesViews(ctx, plane.n, X, mask) ? plane.n
+                                                          : SampleVisibleNormal(ctx, rng, X, mask);
+  }
+  Plane refined[6];
+  refined[0].depth = rand_depth;  refined[0].n = plane.n;
+  refined[1].depth = plane.depth; refined[1].n = rand_normal;
+  refined[2].depth = rand_depth;  refined[2].n = rand_normal;
+  refined[3].depth = pert_depth;  refined[3].n = plane.n;
+  refined[4].depth = plane.depth; refined[4].n = pert_normal;
+  refined[5].depth = pert_depth;  refined[5].n = pert_normal;
+  for (int h = 0; h < 6; ++h) {
+    const float cost = WeightedCost(ctx, ps, refined[h], u, v, weights);
+    const float score = cost + PriorPenalty(p, prior, refined[h]);
+    if (score < best->score) {
+      best->score = score;
+      best->cost = cost;
+      best->plane = refined[h];
+    }
+  }
+}
+
 // Propagation, view selection and refinement of one pixel.
 DVP_HD void UpdatePixel(const PassContext& ctx, int x, int y) {
   const int idx = PixelIndex(ctx, x, y);
   const KernelParams& p = ctx.params;
   const float u = static_cast<float>(x), v = static_cast<float>(y);
-  const Vec3 ray = PixelRay(ctx.K, u, v);
   Rng rng = PixelRng(ctx, x, y, RngStream::kUpdate);
 
   PatchSet ps;
   GatherPatchSet(ctx, x, y, ctx.state.planes[idx], &ps);
-
-  Plane hyps[kMaxHypotheses];
-  int num_hyps = 0;
-  hyps[num_hyps++] = ctx.state.planes[idx];
-  const int first_candidate = num_hyps;
-  num_hyps += PropagationCandidates(ctx, x, y, hyps + num_hyps);
-  const int last_candidate = num_hyps;
-  if (p.use_anchors && ctx.state.anchor_planes[idx].depth > 0) {
-    hyps[num_hyps++] = ctx.state.anchor_planes[idx];
-  }
   const Plane prior = PriorPlane(ctx, idx);
-  if (prior.depth > 0 && ctx.state.area_planes != nullptr &&
-      ctx.state.area_planes[idx].depth > 0 && InDepthRange(p, ctx.state.area_planes[idx].depth)) {
-    hyps[num_hyps++] = ctx.state.area_planes[idx];
-  }
+  Plane hyps[kMaxHypotheses];
+  int first_candidate, last_candidate;
+  const int num_hyps = GatherHypotheses(ctx, x, y, prior, hyps, &first_candidate, &last_candidate);
 
   CostMatrix costs;
   for (int h = 0; h < num_hyps; ++h) {
@@ -335,65 +403,21 @@ DVP_HD void UpdatePixel(const PassContext& ctx, int x, int y) {
 
   // Hypotheses compete on cost plus the prior's penalty; the pixel keeps
   // its photometric cost (the filter and the anchor search read it).
-  int best = 0;
-  float best_cost = AggregateCost(costs, 0, weights, ctx.num_views);
-  float best_score = best_cost + PriorPenalty(p, prior, hyps[0]);
+  BestPlane best;
+  best.plane = hyps[0];
+  best.cost = AggregateCost(costs, 0, weights, ctx.num_views);
+  best.score = best.cost + PriorPenalty(p, prior, hyps[0]);
   for (int h = 1; h < num_hyps; ++h) {
     const float cost = AggregateCost(costs, h, weights, ctx.num_views);
     const float score = cost + PriorPenalty(p, prior, hyps[h]);
-    if (score < best_score) {
-      best_score = score;
-      best_cost = cost;
-      best = h;
+    if (score < best.score) {
+      best = BestPlane{hyps[h], cost, score};
     }
   }
-  Plane plane = hyps[best];
+  RefineBest(ctx, ps, x, y, mask, weights, prior, &rng, &best);
 
-  // Refinement: random and perturbed depths and normals around the best.
-  // With the geometry prior, normals stay in the visible hemisphere and the
-  // perturbed depth comes from the epipolar depth intervals instead of a
-  // fixed ratio.
-  const float angle = p.normal_perturbation / static_cast<float>(1 << (p.iteration < 8 ? p.iteration : 8));
-  const float rand_depth = RandomDepth(p, &rng);
-  const Vec3 X = plane.depth * ray;
-  const bool constrain_normals = p.normal_aggregation_refinement;
-  const Vec3 rand_normal =
-      constrain_normals ? SampleVisibleNormal(ctx, &rng, X, mask) : RandomFacingNormal(&rng, ray);
-  float pert_depth = plane.depth * (1.0f + p.depth_perturbation * (2.0f * rng.Uniform() - 1.0f));
-  DepthIntervals intervals;
-  if (p.epipolar_depth_intervals &&
-      EpipolarDepthIntervals(ctx, u, v, plane.depth, mask, p.interval_alpha, p.interval_beta,
-                             p.interval_mu, &intervals)) {
-    const float t = rng.Uniform();
-    pert_depth = rng.Uniform() < 0.5f
-                     ? intervals.left_min + t * (intervals.left_max - intervals.left_min)
-                     : intervals.right_min + t * (intervals.right_max - intervals.right_min);
-  }
-  if (!InDepthRange(p, pert_depth)) pert_depth = plane.depth;
-  Vec3 pert_normal = PerturbNormal(&rng, plane.n, angle, ray);
-  if (constrain_normals && !NormalFacesViews(ctx, pert_normal, X, mask)) {
-    pert_normal = NormalFacesViews(ctx, plane.n, X, mask) ? plane.n
-                                                          : SampleVisibleNormal(ctx, &rng, X, mask);
-  }
-  Plane refined[6];
-  refined[0].depth = rand_depth;  refined[0].n = plane.n;
-  refined[1].depth = plane.depth; refined[1].n = rand_normal;
-  refined[2].depth = rand_depth;  refined[2].n = rand_normal;
-  refined[3].depth = pert_depth;  refined[3].n = plane.n;
-  refined[4].depth = plane.depth; refined[4].n = pert_normal;
-  refined[5].depth = pert_depth;  refined[5].n = pert_normal;
-  for (int h = 0; h < 6; ++h) {
-    const float cost = WeightedCost(ctx, ps, refined[h], u, v, weights);
-    const float score = cost + PriorPenalty(p, prior, refined[h]);
-    if (score < best_score) {
-      best_score = score;
-      best_cost = cost;
-      plane = refined[h];
-    }
-  }
-
-  ctx.state.planes[idx] = plane;
-  ctx.state.costs[idx] = best_cost;
+  ctx.state.planes[idx] = best.plane;
+  ctx.state.costs[idx] = best.cost;
   ctx.state.view_masks[idx] = mask;
 }
 

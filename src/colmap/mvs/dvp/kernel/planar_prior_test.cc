@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Failure (a) of the suite issue, at small size on the CPU backend: a view
 // of one plain wall with a single poster. The poster is its own homogeneous
 // area, so with edge-aligned anchors the wall has no anchor at all and stays

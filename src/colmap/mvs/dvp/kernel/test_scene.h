@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Test-only: analytic scenes rendered by ray casting, for the kernel tests.
 #pragma once
 

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Multi-view selection weights w_ij(p) in the style of ACMMP: a source view
 // counts for pixel p when enough of the propagated hypotheses match well in
 // it and few match badly. The weights double as per-view visibility maps

@@ -8,23 +8,17 @@ add_library(colmap_dvp_priors STATIC
   region_partition.h region_partition.cc
   homogeneous_areas.h homogeneous_areas.cc
   prior_io.h prior_io.cc
-  prior_extractor.h prior_extractor.cc
-  prior_scoring.h prior_scoring.cc)
+  prior_extractor.h prior_extractor.cc)
 target_include_directories(colmap_dvp_priors PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(colmap_dvp_priors PUBLIC
   colmap_dvp_util colmap_util colmap_math colmap_geometry colmap_sensor colmap_scene colmap_mvs)
-
-add_executable(dvp_score_priors score_priors_main.cc)
-target_link_libraries(dvp_score_priors PRIVATE colmap_dvp_priors)
-set_target_properties(dvp_score_priors PROPERTIES
-  RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
 if(DVP_TESTS_ENABLED)
   add_library(colmap_dvp_priors_testing STATIC test_scenes.h test_scenes.cc)
   target_link_libraries(colmap_dvp_priors_testing PUBLIC colmap_dvp_priors)
   foreach(name prior_options mono_depth edges region_planes region_partition
                homogeneous_areas
-               prior_io prior_extractor prior_scoring)
+               prior_io prior_extractor)
     dvp_add_test(dvp_${name}_test SRCS ${name}_test.cc
                  LINK_LIBS colmap_dvp_priors colmap_dvp_priors_testing)
   endforeach()

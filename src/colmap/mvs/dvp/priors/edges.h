@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Coarse image edges (Roberts operator) and the dispersed regions they
 // leave: the connected areas of non-edge pixels.
 #pragma once

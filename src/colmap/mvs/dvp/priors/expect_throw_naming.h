@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Test helper of the priors' tests: bad input must fail with a message that
 // names the offending file or option.
 #pragma once

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // The region-level erosion-dilation strategy and the pixel-wise filtering
 // that turn dispersed regions into homogeneous areas (the label map).
 //

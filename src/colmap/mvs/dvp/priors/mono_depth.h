@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // The coarse depth of one image: reading monocular (Depth Anything V2) or
 // earlier stereo maps, resampling them to the image, and aligning their
 // unknown scale and shift to the SfM points.

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // The depth-edge aligned prior over a COLMAP dense workspace: per image,
 // coarse depth (monocular or an earlier stereo depth map), Roberts edges,
 // the erosion-dilation strategy and filtering, written to

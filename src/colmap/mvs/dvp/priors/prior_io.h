@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Files of the depth-edge aligned prior, the only interface between the
 // priors (CPU, `colmap dvp_prior_extractor`) and the DVP kernel.
 //

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Options of the depth-edge aligned prior. Defaults are the paper's values
 // where it gives one; the units below are ours, because the paper states
 // none (see README and region_planes.h for why they were chosen).

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Erosion's pre-division of a region into two sub-regions (the paper leaves
 // the method open). Both functions take the region's pixels (indices into
 // the image grid) and, on success, give one class (0 or 1) per pixel,

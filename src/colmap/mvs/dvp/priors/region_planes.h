@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Region-wise planarization: a RANSAC plane per region in (x, y, inverse
 // depth) image space, its inlier ratio r, and the plane similarity that
 // erosion and dilation compare with sigma.

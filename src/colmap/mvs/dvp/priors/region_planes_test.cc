@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 #include "colmap/mvs/dvp/priors/region_planes.h"
 
 #include "colmap/mvs/dvp/priors/test_scenes.h"

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Synthetic scenes for the priors' tests: planes seen by a pinhole camera,
 // and a complete dense workspace built from them.
 #pragma once

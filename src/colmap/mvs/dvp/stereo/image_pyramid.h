@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Scales of the coarse-to-fine schedule: images, intrinsics, label maps and
 // the planes carried from a coarser scale to a finer one.
 #pragma once

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // The controller of `colmap dvp_patch_match_stereo`, in the shape of
 // COLMAP's PatchMatchController: read the workspace, read the problems,
 // run the coarse-to-fine schedule of passes over all problems on the chosen

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // The controller on a small workspace written here (three views of a
 // textured plane): outputs in COLMAP's format, resume, and clear errors for
 // bad input that name the file.

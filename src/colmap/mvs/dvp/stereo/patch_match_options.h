@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Options of `colmap dvp_patch_match_stereo` (--DvpPatchMatchStereo.xxx).
 // Defaults are the paper's parameters where it gives them, else APD-MVS's
 // or COLMAP's. The kernel's parameters and their defaults live in

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // The options map onto KernelParams without a copy of their own: the
 // ablation switches and the degree option are the only translations.
 #include "colmap/mvs/dvp/stereo/patch_match_options.h"

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Reads stereo/patch-match.cfg with the semantics of COLMAP's
 // patch_match_stereo: a reference image name, then a line that is
 // `__auto__, N` (the N images sharing most sparse points with it, among those

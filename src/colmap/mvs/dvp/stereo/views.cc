@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 #include "colmap/mvs/dvp/stereo/views.h"
 
 #include "colmap/mvs/dvp/stereo/image_pyramid.h"

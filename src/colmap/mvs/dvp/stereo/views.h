@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // What the controller keeps of every image of a run: its image pyramid with
 // intrinsics per scale, its pose, and the prior's maps. Built from the
 // workspace's files once per run.

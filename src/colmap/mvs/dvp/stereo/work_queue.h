@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Hands out the problems of a pass to the workers (one per GPU, or the CPU
 // backend): each problem goes to exactly one worker, in order of request, so
 // a fast GPU takes more problems than a slow one. The first error stops the

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // The workers of a run, one backend each: the CPU backend, or one CUDA
 // backend per GPU of --DvpPatchMatchStereo.gpu_index.
 #pragma once

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // The files of one `colmap dvp_patch_match_stereo` run, and nothing else
 // touches them: the COLMAP dense workspace read as patch_match_stereo reads
 // it (sparse model, images, stereo/patch-match.cfg), the priors of

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Atomic file writing, the one helper behind every file colmap-dvp writes: a
 // crash or a full disk leaves the old file or none, never half of one.
 #pragma once

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // The one reader of workspace images: 8-bit grayscale through COLMAP's
 // Bitmap, as patch_match_stereo reads them. Callers scale the values (the
 // kernel works on 0..1, the priors on 0..255).

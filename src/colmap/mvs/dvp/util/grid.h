@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // A dense row-major 2D array, the one in-memory image type of the priors and
 // of the shared file helpers.
 #pragma once

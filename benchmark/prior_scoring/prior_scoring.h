@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // Scores a label map against ground-truth planar segments (the benchmark's
 // <scene>/gt/segments/<image_name>.bin, COLMAP Mat of float ids, where the
 // generator writes 0 for "no surface"). Pixels whose id is negative or

@@ -1,3 +1,4 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // dvp_score_priors: scores the label maps of a workspace against the
 // benchmark's ground-truth planar segments.
 //
@@ -14,7 +15,7 @@
 // textureless), textureless_coverage is reported, else -1. Exit status 1 when no
 // image could be scored.
 #include "colmap/mvs/dvp/priors/prior_io.h"
-#include "colmap/mvs/dvp/priors/prior_scoring.h"
+#include "benchmark/prior_scoring/prior_scoring.h"
 #include "colmap/mvs/dvp/util/atomic_file.h"
 
 #include <algorithm>

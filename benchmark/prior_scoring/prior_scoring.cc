@@ -1,4 +1,5 @@
-#include "colmap/mvs/dvp/priors/prior_scoring.h"
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
+#include "benchmark/prior_scoring/prior_scoring.h"
 
 #include "colmap/util/logging.h"
 
