@@ -232,12 +232,18 @@ def generated_section(scenes, table, baseline):
             base = table[s].get(baseline, {}).get("f1")
             deltas.append(None if mine is None or base is None else mine - base)
         tl = [table[s].get(name, {}).get("textureless") for s in gen]
-        base_tl = [table[s].get(baseline, {}).get("textureless") for s in gen]
+        # The ratio compares the two methods on the scenes both have.
+        paired = [s for s in gen
+                  if table[s].get(name, {}).get("textureless") is not None and
+                  table[s].get(baseline, {}).get("textureless") is not None]
         mean_tl, _ = summarize(tl)
-        mean_base_tl, _ = summarize(base_tl)
+        mean_paired_tl, _ = summarize(
+            [table[s][name]["textureless"] for s in paired])
+        mean_base_tl, _ = summarize(
+            [table[s][baseline]["textureless"] for s in paired])
         mean_delta, min_delta = summarize(deltas)
-        ratio = (mean_tl / mean_base_tl) if mean_tl is not None and \
-            mean_base_tl else None
+        ratio = (mean_paired_tl / mean_base_tl) if mean_paired_tl is not None \
+            and mean_base_tl else None
         entry = {"mean_f1": summarize(f1)[0], "mean_delta_f1": mean_delta,
                  "min_delta_f1": min_delta, "mean_textureless": mean_tl,
                  "textureless_ratio": ratio,

@@ -124,10 +124,13 @@ class ReportTest(unittest.TestCase):
                                         gen_method("dvp", 40, 10)])
             write_results(output, "b", [gen_method("stock", 60, 4),
                                         gen_method("dvp", 58, 2)])
+            # A scene the method lacks leaves the ratio's pairing alone.
+            write_results(output, "d", [gen_method("stock", 50, 30)])
             write_results(output, "r", [real_method("stock", 80, 1000),
                                         real_method("dvp", 85, 900)])
             scenes = [rs.Scene("a", "gen", [], ""),
                       rs.Scene("b", "gen", [], ""),
+                      rs.Scene("d", "gen", [], ""),
                       rs.Scene("r", "real", ["x"], ""),
                       rs.Scene("c", "gen", [], "")]
             markdown, report = rs.suite_report(scenes, output, "stock")

@@ -5,11 +5,17 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "colmap/math/math.h"
 #include "colmap/util/string.h"
 
 namespace colmap {
 namespace mvs {
 namespace dvp {
+
+// The percentile of the source views' triangulation angles that `__auto__`
+// ranks them by, as COLMAP's own patch_match_stereo does (mvs/workspace).
+constexpr float kTriangulationAnglePercentile = 75.0f;
+
 namespace {
 
 int ImageIdx(const Model& model, const std::string& name, const std::string& path, int line) {
@@ -31,7 +37,7 @@ std::vector<StereoProblem> ReadStereoProblems(const Model& model, const std::str
   }
   std::vector<std::map<int, int>> shared_points;
   std::vector<std::map<int, float>> triangulation_angles;
-  const float min_angle = static_cast<float>(min_triangulation_angle_deg * 3.14159265358979 / 180.0);
+  const float min_angle = static_cast<float>(DegToRad(min_triangulation_angle_deg));
 
   std::vector<StereoProblem> problems;
   std::string line, ref_name;
@@ -55,7 +61,7 @@ std::vector<StereoProblem> ReadStereoProblems(const Model& model, const std::str
     } else if (items.size() == 2 && items[0] == "__auto__") {
       if (shared_points.empty()) {
         shared_points = model.ComputeSharedPoints();
-        triangulation_angles = model.ComputeTriangulationAngles(75);
+        triangulation_angles = model.ComputeTriangulationAngles(kTriangulationAnglePercentile);
       }
       size_t max_num = 0;
       try {
