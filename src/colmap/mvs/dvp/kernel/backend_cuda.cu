@@ -207,21 +207,23 @@ class CudaExecutor {
   }
 
   PassResult TakeResult() {
-    const size_t n = static_cast<size_t>(width_) * height_;
     PassResult result;
-    result.planes.resize(n);
-    planes_.Download(result.planes.data(), n);
-    result.costs.resize(n);
-    costs_.Download(result.costs.data(), n);
-    result.filtered_depth.resize(n);
-    depth_.Download(result.filtered_depth.data(), n);
-    result.reliable.resize(n);
-    reliable_.Download(result.reliable.data(), n);
-    result.num_anchors.resize(n);
-    num_anchors_.Download(result.num_anchors.data(), n);
-    result.anchor_planes.resize(n);
-    anchor_planes_.Download(result.anchor_planes.data(), n);
+    result.planes = DownloadAll(planes_);
+    result.costs = DownloadAll(costs_);
+    result.filtered_depth = DownloadAll(depth_);
+    result.reliable = DownloadAll(reliable_);
+    result.num_anchors = DownloadAll(num_anchors_);
+    result.anchor_planes = DownloadAll(anchor_planes_);
     return result;
+  }
+
+  // One value per pixel of the reference image, copied to the host.
+  template <class T>
+  std::vector<T> DownloadAll(const DeviceBuffer<T>& buffer) const {
+    const size_t n = static_cast<size_t>(width_) * height_;
+    std::vector<T> host(n);
+    buffer.Download(host.data(), n);
+    return host;
   }
 
  private:

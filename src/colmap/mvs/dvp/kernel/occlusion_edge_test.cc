@@ -50,14 +50,7 @@ struct BoardBeforeWall {
     // The prior's areas from the true depth edge: board 1, wall 0.
     labels = ref_depth;
     for (float& l : labels.data) l = l < 2.5f ? 1.0f : 0.0f;
-    problem.ref_image = &ref;
-    problem.K = K;
-    problem.sources = sources;
-    problem.labels = &labels;
-    problem.params.depth_min = 1.0f;
-    problem.params.depth_max = 5.0f;
-    problem.params.anchor_max_radius = kWidth / 2;
-    problem.params.num_iterations = 5;
+    problem = testing::LabelledProblem(&ref, K, sources, &labels, 1.0f, 5.0f);
   }
 
   HostImage Render(const Rigid& T, HostImage* depth) const {

@@ -64,14 +64,7 @@ struct PosterWall {
       }
     // An imperfect monocular depth: off by `mono_error` relative.
     mono_planes.resize(kWidth * kHeight);
-    problem.ref_image = &ref;
-    problem.K = K;
-    problem.sources = sources;
-    problem.labels = &labels;
-    problem.params.depth_min = 1.0f;
-    problem.params.depth_max = 4.0f;
-    problem.params.anchor_max_radius = kWidth / 2;
-    problem.params.num_iterations = 5;
+    problem = testing::LabelledProblem(&ref, K, sources, &labels, 1.0f, 4.0f);
     mono_error_ = mono_error;
   }
 

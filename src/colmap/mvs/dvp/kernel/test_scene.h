@@ -96,6 +96,24 @@ inline HostImage Occlude(const HostImage& front, const HostImage& front_depth,
   return img;
 }
 
+// A pass over `ref` (width w) and `sources` with labels, a depth range,
+// anchors reaching half the image, and five iterations: the failure-mode
+// tests' problem.
+inline PassProblem LabelledProblem(const HostImage* ref, const Intrinsics& K,
+                                   const std::vector<PassSource>& sources,
+                                   const HostImage* labels, float depth_min, float depth_max) {
+  PassProblem problem;
+  problem.ref_image = ref;
+  problem.K = K;
+  problem.sources = sources;
+  problem.labels = labels;
+  problem.params.depth_min = depth_min;
+  problem.params.depth_max = depth_max;
+  problem.params.anchor_max_radius = ref->width / 2;
+  problem.params.num_iterations = 5;
+  return problem;
+}
+
 }  // namespace testing
 }  // namespace dvp
 }  // namespace mvs

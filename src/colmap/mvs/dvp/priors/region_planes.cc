@@ -15,6 +15,13 @@ namespace mvs {
 namespace dvp {
 namespace {
 
+// The median of `values`, which it reorders: a region's typical inverse
+// depth, its plane's scale.
+double MedianOf(std::vector<float>* values) {
+  std::nth_element(values->begin(), values->begin() + values->size() / 2, values->end());
+  return (*values)[values->size() / 2];
+}
+
 // Hypotheses are scored on at most this many pixels; the inlier ratio of a
 // large region is estimated to about 1 % from them. The final ratio uses all.
 constexpr size_t kMaxScoredPixels = 2000;
@@ -175,9 +182,7 @@ RegionPlane FitRegionPlane(const Grid<float>& inverse_depth,
   std::vector<float> values;
   values.reserve(valid.size());
   for (const int p : valid) values.push_back(inverse_depth.data[p]);
-  std::nth_element(values.begin(), values.begin() + values.size() / 2,
-                   values.end());
-  const double scale = values[values.size() / 2];
+  const double scale = MedianOf(&values);
   // A region at or beyond infinity has no relative scale; it has no plane.
   if (!(scale > 0)) return plane;
   const double k = 100.0 / scale;
@@ -229,9 +234,7 @@ RegionPlane FitPlaneLeastSquares(const Grid<float>& inverse_depth,
   }
   plane.num_valid = static_cast<int>(valid.size());
   if (valid.size() < 3) return plane;
-  std::nth_element(values.begin(), values.begin() + values.size() / 2,
-                   values.end());
-  const double scale = values[values.size() / 2];
+  const double scale = MedianOf(&values);
   if (!(scale > 0)) return plane;
   const double k = 100.0 / scale;
   std::vector<ScaledPoint> points;
