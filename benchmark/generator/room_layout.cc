@@ -137,13 +137,7 @@ class RoomBuilder {
     for (int i = 0; i < num_posters; ++i) {
       PlacePoster(i, anchors_[i % anchors_.size()]);
     }
-    const Eigen::Vector3d& lo = scene_.room_min;
-    const Eigen::Vector3d& hi = scene_.room_max;
-    Eigen::Vector3d light = lo + (hi - lo).cwiseProduct(rng_.UniformVector(
-                                     Eigen::Vector3d(0.35, 0.35, 0.0),
-                                     Eigen::Vector3d(0.65, 0.65, 0.0)));
-    light.z() = hi.z() - 0.45;
-    SetLight(light);
+    SetCentralLight();
   }
 
   // A nearly bare room: what PatchMatch must solve from the walls alone,
