@@ -93,10 +93,15 @@ function(dvp_add_test name)
     PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endfunction()
 
+# Our static libraries also go into the Python module (COLMAP's are PIC
+# already, so setting this here leaves them as they are).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
 add_subdirectory(src/colmap/exe)
 add_subdirectory(src/colmap/mvs/dvp)
 add_subdirectory(tests)
 add_subdirectory(benchmark)
+add_subdirectory(python)
 
 # `colmap` is COLMAP's own executable, with our commands linked in.
 target_link_libraries(colmap_main colmap_dvp_cli)

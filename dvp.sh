@@ -21,7 +21,8 @@ readonly debian_packages=(
   libeigen3-dev libgoogle-glog-dev libgflags-dev libceres-dev libflann-dev
   libfreeimage-dev libmetis-dev libsqlite3-dev libsuitesparse-dev libglew-dev
   libboost-program-options-dev libboost-filesystem-dev libboost-system-dev
-  libboost-graph-dev libboost-test-dev libgtest-dev libgmock-dev)
+  libboost-graph-dev libboost-test-dev libgtest-dev libgmock-dev
+  pybind11-dev python3-dev python3-numpy)
 
 log() { printf '\033[1m[dvp] %s\033[0m\n' "$*" >&2; }
 

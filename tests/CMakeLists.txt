@@ -15,3 +15,17 @@ add_test(NAME dvp_pipeline_tiny_cpu
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/dvp_pipeline_test.py"
           "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/dvp_pipeline_tiny_cpu")
 set_tests_properties(dvp_pipeline_tiny_cpu PROPERTIES TIMEOUT 1800 RUN_SERIAL TRUE)
+
+# automatic_reconstructor with --dense_stereo dvp from photographs alone
+# (patches/0003), CPU backend.
+add_test(NAME automatic_reconstructor_dvp_cpu
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/automatic_reconstructor_test.py"
+          "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/automatic_reconstructor_dvp_cpu")
+set_tests_properties(automatic_reconstructor_dvp_cpu PROPERTIES
+  TIMEOUT 1800 RUN_SERIAL TRUE SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+
+# project_generator's file drives both commands (patches/0003).
+add_test(NAME dvp_project_file
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/project_file_test.py"
+          "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/dvp_project_file")
+set_tests_properties(dvp_project_file PROPERTIES TIMEOUT 600)

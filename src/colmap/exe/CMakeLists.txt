@@ -1,7 +1,14 @@
 add_library(colmap_dvp_cli STATIC
   dvp_commands.h dvp_commands.cc
+  dvp_dense_stereo.h dvp_dense_stereo.cc
+  dvp_option_fields.h
+  dvp_options.h dvp_options.cc
   dvp_patch_match_command.h dvp_patch_match_command.cc
   dvp_prior_extractor_command.h dvp_prior_extractor_command.cc)
 target_include_directories(colmap_dvp_cli PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(colmap_dvp_cli PUBLIC colmap_util colmap_controllers colmap_dvp_stereo
   colmap_dvp_priors)
+
+if(DVP_TESTS_ENABLED)
+  dvp_add_test(dvp_options_test SRCS dvp_options_test.cc LINK_LIBS colmap_dvp_cli)
+endif()
