@@ -24,10 +24,10 @@ from pathlib import Path
 
 SCENE = "Herz-Jesus-P8"
 # DVP's image size and iterations: small enough for two CPU cores in about
-# a minute (240 px and 3 iterations took 225 s). Mapping runs on the
+# a minute (240 px and 3 iterations took 225 s, 160 px and 2 took 105 s). Mapping runs on the
 # photographs as the quality preset sizes them, and registers all eight.
 DVP_IMAGE_SIZE = 160
-DVP_ITERATIONS = 2
+DVP_ITERATIONS = 1
 
 
 def strecha_dir(repo):

@@ -27,6 +27,6 @@ if(DVP_TESTS_ENABLED)
          view_selection_test.cc geometry_priors_test.cc area_planes_test.cc
     LINK_LIBS colmap_dvp_kernel)
   dvp_add_test(dvp_kernel_backend_test
-    SRCS backend_test.cc planar_prior_test.cc occlusion_edge_test.cc
+    SRCS backend_test.cc planar_prior_test.cc occlusion_edge_test.cc sphere_on_table_test.cc
     LINK_LIBS colmap_dvp_kernel)
 endif()
