@@ -1,7 +1,7 @@
 // Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
-// Every output goes to `<path>.tmp` first and is renamed over `path`
-// (colmap_dvp_util's WriteAtomically, which also creates the folder), so a
-// crash or a full disk never leaves a half-written result that looks valid.
+// Every output goes to a unique temporary first, checked, and is renamed over
+// `path` (colmap_dvp_util's WriteFileAtomically, which also creates the
+// folder), so a crash or a full disk never leaves a half-written result.
 #pragma once
 
 #include <string>

@@ -177,12 +177,7 @@ int main(int argc, char** argv) {
   if (!output_path.empty()) {
     std::string text = header + "\n";
     for (const std::string& row : rows) text += row + "\n";
-    colmap::mvs::dvp::WriteAtomically(output_path, [&text](const std::string& tmp) {
-      std::ofstream file(tmp, std::ios::trunc);
-      file << text;
-      file.close();
-      return !file.fail();
-    });
+    colmap::mvs::dvp::WriteFileAtomically(output_path, text);
   }
   return EXIT_SUCCESS;
 }

@@ -3,6 +3,7 @@
 
 #include "colmap/mvs/dvp/priors/prior_io.h"
 #include "colmap/mvs/dvp/util/atomic_file.h"
+#include "colmap/mvs/dvp/util/png_file.h"
 #include "colmap/util/endian.h"
 #include "colmap/util/logging.h"
 
@@ -280,37 +281,28 @@ Grid<float> ReadScalarMap(const std::string& path) {
 }
 
 void WriteNpy(const std::string& path, const Grid<float>& map) {
-  WriteAtomically(path, [&map](const std::string& tmp) {
-    std::ofstream file(tmp, std::ios::binary | std::ios::trunc);
-    if (!file.is_open()) return false;
-    const std::string header = NpyHeader(map);
-    file.write("\x93NUMPY\x01\x00", 8);
-    const uint16_t len = NativeToLittleEndian(static_cast<uint16_t>(header.size()));
-    file.write(reinterpret_cast<const char*>(&len), 2);
-    file << header;
-    for (const float value : map.data) {
-      const float le = NativeToLittleEndian(value);
-      file.write(reinterpret_cast<const char*>(&le), 4);
-    }
-    file.close();
-    return !file.fail();
-  });
+  const std::string header = NpyHeader(map);
+  std::string bytes("\x93NUMPY\x01\x00", 8);
+  const uint16_t len = NativeToLittleEndian(static_cast<uint16_t>(header.size()));
+  bytes.append(reinterpret_cast<const char*>(&len), 2);
+  bytes += header;
+  for (const float value : map.data) {
+    const float le = NativeToLittleEndian(value);
+    bytes.append(reinterpret_cast<const char*>(&le), 4);
+  }
+  WriteFileAtomically(path, bytes);
 }
 
 void WritePfm(const std::string& path, const Grid<float>& map) {
-  WriteAtomically(path, [&map](const std::string& tmp) {
-    std::ofstream file(tmp, std::ios::binary | std::ios::trunc);
-    if (!file.is_open()) return false;
-    file << "Pf\n" << map.width << " " << map.height << "\n-1\n";
-    for (int y = map.height - 1; y >= 0; --y) {
-      for (int x = 0; x < map.width; ++x) {
-        const float le = NativeToLittleEndian(map(x, y));
-        file.write(reinterpret_cast<const char*>(&le), 4);
-      }
+  std::string bytes = "Pf\n" + std::to_string(map.width) + " " + std::to_string(map.height) +
+                      "\n-1\n";
+  for (int y = map.height - 1; y >= 0; --y) {
+    for (int x = 0; x < map.width; ++x) {
+      const float le = NativeToLittleEndian(map(x, y));
+      bytes.append(reinterpret_cast<const char*>(&le), 4);
     }
-    file.close();
-    return !file.fail();
-  });
+  }
+  WriteFileAtomically(path, bytes);
 }
 
 void WritePng16(const std::string& path, const Grid<uint16_t>& map) {
@@ -322,9 +314,7 @@ void WritePng16(const std::string& path, const Grid<uint16_t>& map) {
     for (int x = 0; x < map.width; ++x) line[x] = map(x, y);
   }
   try {
-    WriteAtomically(path, [bitmap](const std::string& tmp) {
-      return FreeImage_Save(FIF_PNG, bitmap, tmp.c_str(), PNG_DEFAULT) != 0;
-    });
+    WritePngFile(path, bitmap);
   } catch (...) {
     FreeImage_Unload(bitmap);
     throw;

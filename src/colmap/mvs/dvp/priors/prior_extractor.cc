@@ -3,7 +3,10 @@
 
 #include "colmap/mvs/dvp/priors/edges.h"
 #include "colmap/mvs/dvp/priors/prior_io.h"
+#include "colmap/mvs/dvp/util/atomic_file.h"
 #include "colmap/mvs/dvp/util/gray_image.h"
+#include "colmap/mvs/dvp/util/process_lock.h"
+#include "colmap/mvs/dvp/util/sparse_model.h"
 #include "colmap/scene/reconstruction.h"
 #include "colmap/util/logging.h"
 #include "colmap/util/threading.h"
@@ -124,6 +127,12 @@ void RemoveQuietly(const std::string& path) {
   fs::remove(path, error);
 }
 
+bool AnyOutputExists(const std::string& priors_dir, const std::string& name) {
+  return fs::exists(LabelMapPath(priors_dir, name)) ||
+         fs::exists(EdgeMapPath(priors_dir, name)) ||
+         fs::exists(PriorDepthPath(priors_dir, name));
+}
+
 }  // namespace
 
 ImagePrior ComputeImagePrior(const ImagePriorInput& input,
@@ -160,12 +169,18 @@ ImagePrior ComputeImagePrior(const ImagePriorInput& input,
       // for relative inverse depth, and all the metric output is withheld.
       Alignment identity;
       prior.inverse_depth = ApplyAlignment(input.inverse_depth, identity);
-      prior.warning =
-          "only " + std::to_string(prior.alignment.num_points) +
-          " SfM points with depth (need " +
-          std::to_string(options.min_alignment_points) +
-          "), so its depth prior is written as invalid (zeros) and its labels "
-          "come from the unaligned monocular map";
+      const std::string why =
+          prior.alignment.num_points < options.min_alignment_points
+              ? "only " + std::to_string(prior.alignment.num_points) +
+                    " SfM points with depth (need " +
+                    std::to_string(options.min_alignment_points) + ")"
+              : "no positive scale maps its monocular map onto its " +
+                    std::to_string(prior.alignment.num_points) +
+                    " SfM points (is the map constant, or not of "
+                    "--DvpPriors.mono_depth_type?)";
+      prior.warning = why +
+                      ", so its depth prior is written as invalid (zeros) and "
+                      "its labels come from the unaligned monocular map";
     }
   }
   prior.depth = prior.aligned
@@ -184,29 +199,32 @@ void WriteImagePrior(const std::string& priors_dir,
   const std::string depth_path = PriorDepthPath(priors_dir, image_name);
   const std::string edges_path = EdgeMapPath(priors_dir, image_name);
   const std::string labels_path = LabelMapPath(priors_dir, image_name);
+  std::vector<std::string> written;
   try {
     WriteFloatMat(depth_path, prior.depth);
+    written.push_back(depth_path);
     Grid<uint8_t> edges = prior.edges;
     for (uint8_t& value : edges.data) value = value ? 255 : 0;
     WriteGrayPng(edges_path, edges);
+    written.push_back(edges_path);
+    if (write_previews) {
+      const auto preview = [&](const char* what) {
+        written.push_back(PreviewPath(priors_dir, image_name, what));
+        return written.back();
+      };
+      WriteRgbPng(preview("regions"), RenderLabels(prior.areas.dispersed));
+      WriteRgbPng(preview("eroded"), RenderLabels(prior.areas.eroded));
+      WriteRgbPng(preview("dilated"), RenderLabels(prior.areas.dilated));
+      WriteRgbPng(preview("labels"), RenderLabels(prior.areas.labels, &gray));
+      WriteGrayPng(preview("inverse_depth"),
+                   RenderInverseDepth(prior.inverse_depth));
+    }
+    // Last: with it the image counts as finished.
     WriteLabelMap(labels_path, prior.areas.labels);
   } catch (...) {
-    RemoveQuietly(depth_path);
-    RemoveQuietly(edges_path);
+    for (const std::string& path : written) RemoveQuietly(path);
     RemoveQuietly(labels_path);
     throw;
-  }
-  if (write_previews) {
-    WriteRgbPng(PreviewPath(priors_dir, image_name, "regions"),
-                RenderLabels(prior.areas.dispersed));
-    WriteRgbPng(PreviewPath(priors_dir, image_name, "eroded"),
-                RenderLabels(prior.areas.eroded));
-    WriteRgbPng(PreviewPath(priors_dir, image_name, "dilated"),
-                RenderLabels(prior.areas.dilated));
-    WriteRgbPng(PreviewPath(priors_dir, image_name, "labels"),
-                RenderLabels(prior.areas.labels, &gray));
-    WriteGrayPng(PreviewPath(priors_dir, image_name, "inverse_depth"),
-                 RenderInverseDepth(prior.inverse_depth));
   }
 }
 
@@ -233,6 +251,11 @@ Workspace OpenWorkspace(const DvpPriorOptions& options, const std::string& works
   workspace.mono_kind = options.mono_depth_type == "depth"
                             ? MapKind::kDepth
                             : MapKind::kInverseDepth;
+  THROW_CHECK(options.mono_depth_path.empty() ||
+              fs::is_directory(options.mono_depth_path))
+      << "--DvpPriors.mono_depth_path " << options.mono_depth_path
+      << " does not exist (or is no folder). Fix the path, or leave it empty "
+         "for <workspace>/mono_depth.";
   if (options.coarse_depth_source.empty()) {
     workspace.use_mono = fs::is_directory(workspace.mono_dir);
   } else {
@@ -303,8 +326,13 @@ std::string DescribePrior(const ImagePriorInput& input, const ImagePrior& prior)
 PriorExtractionSummary DvpPriorExtractor::Run() {
   THROW_CHECK(options_.Check()) << "Invalid DvpPriors options.";
   const Workspace workspace = OpenWorkspace(options_, workspace_path_);
-  Reconstruction reconstruction;
-  reconstruction.Read((fs::path(workspace_path_) / "sparse").string());
+  const ProcessLock lock(
+      (fs::path(workspace_path_) / "stereo" / ".dvp_prior_extractor.lock").string(),
+      "dvp_prior_extractor");
+  CheckWritableDir(workspace.priors_dir);
+  RemoveStaleTemporaries(workspace.priors_dir);
+  const Reconstruction reconstruction =
+      ReadSparseModel((fs::path(workspace_path_) / "sparse").string());
   const std::vector<image_t> image_ids = ImagesByName(reconstruction);
 
   PriorExtractionSummary summary;
@@ -318,11 +346,20 @@ PriorExtractionSummary DvpPriorExtractor::Run() {
       return "[" + std::to_string(++finished) + "/" +
              std::to_string(summary.num_images) + "] " + name + ": ";
     };
-    if (!options_.overwrite && PriorOutputsExist(workspace.priors_dir, name)) {
+    if (!options_.overwrite) {
+      const Camera& camera = reconstruction.Camera(image.CameraId());
+      const std::string why =
+          CheckPriorOutputs(workspace.priors_dir, name, static_cast<int>(camera.width),
+                            static_cast<int>(camera.height));
       std::lock_guard<std::mutex> lock(mutex);
-      ++summary.num_skipped;
-      LOG(INFO) << progress() << "done earlier, skipped";
-      return;
+      if (why.empty()) {
+        ++summary.num_skipped;
+        LOG(INFO) << progress() << "done earlier, skipped";
+        return;
+      }
+      if (AnyOutputExists(workspace.priors_dir, name)) {
+        LOG(WARNING) << "Image " << name << ": " << why << "; recomputing its prior.";
+      }
     }
     Timer timer;
     timer.Start();

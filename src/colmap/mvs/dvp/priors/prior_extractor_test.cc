@@ -4,6 +4,7 @@
 #include "colmap/mvs/dvp/priors/mono_depth.h"
 #include "colmap/mvs/dvp/priors/prior_io.h"
 #include "colmap/mvs/dvp/priors/test_scenes.h"
+#include "colmap/mvs/dvp/util/process_lock.h"
 
 #include <cmath>
 #include <filesystem>
@@ -102,6 +103,74 @@ TEST(PriorExtractor, ResumesBySkippingFinishedImages) {
   DvpPriorOptions overwrite = TestOptions();
   overwrite.overwrite = true;
   EXPECT_EQ(DvpPriorExtractor(overwrite, dir).Run().num_written, 2);
+}
+
+// A finished image is skipped only once its outputs pass the check; a
+// truncated label map, a depth of another size or a corrupt edge map is
+// recomputed, to the bytes of the first run.
+TEST(PriorExtractor, ResumeRecomputesOutputsThatFailTheCheck) {
+  const std::string dir = testing::NewTestDir("extract_resume_check");
+  testing::WriteCornerWorkspace(dir, 3, 60, 0.2, 0.3);
+  const std::string priors = PriorsDirectory(dir);
+  ASSERT_EQ(DvpPriorExtractor(TestOptions(), dir).Run().num_written, 3);
+  const auto bytes = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  const std::string labels0 = bytes(LabelMapPath(priors, "view_0.png"));
+  const std::string depth1 = bytes(PriorDepthPath(priors, "view_1.png"));
+  std::ofstream(LabelMapPath(priors, "view_0.png"), std::ios::binary | std::ios::trunc)
+      << labels0.substr(0, labels0.size() / 2);
+  WriteFloatMat(PriorDepthPath(priors, "view_1.png"), Grid<float>(30, 20, 1.0f));
+  std::ofstream(EdgeMapPath(priors, "view_2.png"), std::ios::trunc) << "not a png";
+  EXPECT_NE(CheckPriorOutputs(priors, "view_1.png", 120, 80).find("30x20"), std::string::npos);
+  const PriorExtractionSummary again = DvpPriorExtractor(TestOptions(), dir).Run();
+  EXPECT_EQ(again.num_skipped, 0);
+  EXPECT_EQ(again.num_written, 3);
+  EXPECT_TRUE(bytes(LabelMapPath(priors, "view_0.png")) == labels0);
+  EXPECT_TRUE(bytes(PriorDepthPath(priors, "view_1.png")) == depth1);
+  EXPECT_EQ(CheckPriorOutputs(priors, "view_2.png", 120, 80), "");
+}
+
+TEST(PriorExtractor, AMissingMonoDepthPathIsNamed) {
+  const std::string dir = testing::NewTestDir("extract_mono_path");
+  testing::WriteCornerWorkspace(dir, 1, 60, 0.2, 0.3);
+  DvpPriorOptions options = TestOptions();
+  options.mono_depth_path = dir + "/no_such_folder";
+  try {
+    DvpPriorExtractor(options, dir).Run();
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("--DvpPriors.mono_depth_path " + dir +
+                                             "/no_such_folder does not exist"),
+              std::string::npos) << error.what();
+  }
+}
+
+TEST(PriorExtractor, AConstantMonocularMapIsReportedWithoutContradiction) {
+  ImagePriorInput input;
+  input.gray = Grid<float>(40, 30, 100.0f);
+  input.inverse_depth = Grid<float>(40, 30, 0.0f);
+  for (int i = 0; i < 50; ++i) input.points.push_back({1.0 + i % 10 * 3, 1.0 + i / 10 * 5, 2.0});
+  const ImagePrior prior = ComputeImagePrior(input, TestOptions());
+  EXPECT_FALSE(prior.aligned);
+  EXPECT_NE(prior.warning.find("no positive scale maps its monocular map onto its 50 SfM points"),
+            std::string::npos) << prior.warning;
+  EXPECT_EQ(prior.warning.find("need"), std::string::npos) << prior.warning;
+}
+
+TEST(PriorExtractor, ASecondExtractorOnTheWorkspaceIsRefusedByName) {
+  const std::string dir = testing::NewTestDir("extract_locked");
+  testing::WriteCornerWorkspace(dir, 1, 60, 0.2, 0.3);
+  const ProcessLock lock(dir + "/stereo/.dvp_prior_extractor.lock", "dvp_prior_extractor");
+  try {
+    DvpPriorExtractor(TestOptions(), dir).Run();
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("Another dvp_prior_extractor"), std::string::npos)
+        << error.what();
+  }
+  EXPECT_FALSE(AnyOutput(PriorsDirectory(dir), "view_0.png"));
 }
 
 TEST(PriorExtractor, BadInputsFailTheirImageByNameAndWriteNothing) {

@@ -1,7 +1,8 @@
 // Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 #include "colmap/mvs/dvp/priors/prior_io.h"
 
-#include "colmap/mvs/dvp/util/atomic_file.h"
+#include "colmap/mvs/dvp/util/mat_file.h"
+#include "colmap/mvs/dvp/util/png_file.h"
 #include "colmap/mvs/dvp/util/gray_image.h"
 #include "colmap/sensor/bitmap.h"
 #include "colmap/util/endian.h"
@@ -19,90 +20,14 @@ namespace mvs {
 namespace dvp {
 namespace {
 
-// Parses one `<digits>&` field of a Mat header. COLMAP's own reader accepts
-// anything `operator>>` accepts; we are strict so that a corrupt file fails
-// here, with its name, instead of producing a garbage image.
-bool ParseHeaderField(const std::string& bytes, size_t* pos, size_t* value) {
-  size_t digits = 0;
-  *value = 0;
-  while (*pos < bytes.size() && bytes[*pos] >= '0' && bytes[*pos] <= '9' &&
-         digits < 10) {
-    *value = *value * 10 + static_cast<size_t>(bytes[*pos] - '0');
-    ++*pos;
-    ++digits;
-  }
-  if (digits == 0 || *pos >= bytes.size() || bytes[*pos] != '&') {
-    return false;
-  }
-  ++*pos;
-  return true;
-}
-
-std::string ReadWholeFile(const std::string& path, const std::string& what) {
-  std::ifstream file(path, std::ios::binary);
-  THROW_CHECK(file.is_open())
-      << "Cannot open " << what << " " << path
-      << ": the file is missing or unreadable.";
-  std::string bytes((std::istreambuf_iterator<char>(file)),
-                    std::istreambuf_iterator<char>());
-  THROW_CHECK(!file.bad()) << "Error while reading " << what << " " << path;
-  return bytes;
-}
-
 Grid<float> ParseMat(const std::string& path, const std::string& what) {
-  const std::string bytes = ReadWholeFile(path, what);
-  size_t pos = 0;
-  size_t width = 0;
-  size_t height = 0;
-  size_t depth = 0;
-  const bool header_ok = ParseHeaderField(bytes, &pos, &width) &&
-                         ParseHeaderField(bytes, &pos, &height) &&
-                         ParseHeaderField(bytes, &pos, &depth);
-  THROW_CHECK(header_ok)
-      << "Corrupt " << what << " " << path
-      << ": it does not start with the COLMAP Mat header `W&H&D&`. "
-         "Regenerate the file.";
-  THROW_CHECK(width > 0 && height > 0 && width <= 1000000 &&
-              height <= 1000000)
-      << "Corrupt " << what << " " << path << ": implausible size " << width
-      << "x" << height << ". Regenerate the file.";
-  THROW_CHECK_EQ(depth, 1)
-      << "Wrong " << what << " " << path << ": it has " << depth
+  FloatMat file = ReadMatFile(path, what);
+  THROW_CHECK_EQ(file.depth, 1)
+      << "Wrong " << what << " " << path << ": it has " << file.depth
       << " channels, expected 1 (a normal map or similar was given?).";
-  const size_t expected = width * height * sizeof(float);
-  const size_t actual = bytes.size() - pos;
-  THROW_CHECK_EQ(actual, expected)
-      << "Corrupt " << what << " " << path << ": the header says " << width
-      << "x" << height << " (" << expected << " data bytes) but " << actual
-      << " data bytes follow (truncated or padded). Regenerate the file.";
-
-  Grid<float> mat(static_cast<int>(width), static_cast<int>(height));
-  std::memcpy(mat.data.data(), bytes.data() + pos, expected);
-  if (!IsLittleEndian()) {
-    for (float& value : mat.data) {
-      value = LittleEndianToNative(value);
-    }
-  }
+  Grid<float> mat(file.width, file.height);
+  mat.data = std::move(file.data);
   return mat;
-}
-
-bool SerializeMat(const std::string& path, const Grid<float>& mat) {
-  std::ofstream file(path, std::ios::binary | std::ios::trunc);
-  if (!file.is_open()) {
-    return false;
-  }
-  file << mat.width << "&" << mat.height << "&" << 1 << "&";
-  if (IsLittleEndian()) {
-    file.write(reinterpret_cast<const char*>(mat.data.data()),
-               static_cast<std::streamsize>(mat.data.size() * sizeof(float)));
-  } else {
-    for (const float value : mat.data) {
-      const float le = NativeToLittleEndian(value);
-      file.write(reinterpret_cast<const char*>(&le), sizeof(float));
-    }
-  }
-  file.close();
-  return !file.fail();
 }
 
 std::string OutputPath(const std::string& priors_dir,
@@ -121,9 +46,7 @@ void WriteFloatMat(const std::string& path, const Grid<float>& mat) {
   THROW_CHECK(mat.width > 0 && mat.height > 0 &&
               mat.data.size() == static_cast<size_t>(mat.width) * mat.height)
       << "Refusing to write an empty or inconsistent matrix to " << path;
-  WriteAtomically(path, [&mat](const std::string& tmp) {
-    return SerializeMat(tmp, mat);
-  });
+  WriteMatFile(path, FloatMat{mat.width, mat.height, 1, mat.data});
 }
 
 LabelMap ReadLabelMap(const std::string& path) {
@@ -168,11 +91,7 @@ void WriteGrayPng(const std::string& path, const Grid<uint8_t>& image) {
       bitmap.SetPixel(x, y, BitmapColor<uint8_t>(image(x, y)));
     }
   }
-  // Bitmap::Write picks the format from the extension and falls back to PNG
-  // for the unknown `.tmp`, which is what we want.
-  WriteAtomically(path, [&bitmap](const std::string& tmp) {
-    return bitmap.Write(tmp);
-  });
+  WritePngFile(path, bitmap);
 }
 
 void WriteRgbPng(const std::string& path, const Grid<Rgb>& image) {
@@ -186,9 +105,7 @@ void WriteRgbPng(const std::string& path, const Grid<Rgb>& image) {
       bitmap.SetPixel(x, y, BitmapColor<uint8_t>(c.r, c.g, c.b));
     }
   }
-  WriteAtomically(path, [&bitmap](const std::string& tmp) {
-    return bitmap.Write(tmp);
-  });
+  WritePngFile(path, bitmap);
 }
 
 Grid<Rgb> RenderLabels(const Grid<int32_t>& labels, const Grid<float>* gray) {
@@ -264,6 +181,43 @@ bool PriorOutputsExist(const std::string& priors_dir,
   return fs::is_regular_file(LabelMapPath(priors_dir, image_name)) &&
          fs::is_regular_file(EdgeMapPath(priors_dir, image_name)) &&
          fs::is_regular_file(PriorDepthPath(priors_dir, image_name));
+}
+
+std::string CheckPriorOutputs(const std::string& priors_dir,
+                              const std::string& image_name,
+                              const int width,
+                              const int height) {
+  const auto size_error = [&](const std::string& path, int w, int h) {
+    return path + " is " + std::to_string(w) + "x" + std::to_string(h) +
+           ", not its image's " + std::to_string(width) + "x" +
+           std::to_string(height);
+  };
+  const std::string labels_path = LabelMapPath(priors_dir, image_name);
+  const std::string edges_path = EdgeMapPath(priors_dir, image_name);
+  const std::string depth_path = PriorDepthPath(priors_dir, image_name);
+  for (const std::string& path : {labels_path, edges_path, depth_path}) {
+    if (!std::filesystem::is_regular_file(path)) return path + " is missing";
+  }
+  try {
+    const LabelMap labels = ReadLabelMap(labels_path);
+    if (labels.width != width || labels.height != height) {
+      return size_error(labels_path, labels.width, labels.height);
+    }
+    const Grid<uint8_t> edges = ReadGrayPng(edges_path);
+    if (edges.width != width || edges.height != height) {
+      return size_error(edges_path, edges.width, edges.height);
+    }
+    const Grid<float> depth = ReadFloatMat(depth_path);
+    if (depth.width != width || depth.height != height) {
+      return size_error(depth_path, depth.width, depth.height);
+    }
+    for (const float value : depth.data) {
+      if (!std::isfinite(value)) return depth_path + " holds NaN or infinite values";
+    }
+  } catch (const std::exception& error) {
+    return error.what();
+  }
+  return "";
 }
 
 }  // namespace dvp

@@ -35,9 +35,9 @@
 //                             the image), and `inverse_depth` (grayscale,
 //                             near = bright). edges.png is the edge preview.
 //
-// Every file is written to `<path>.tmp` and renamed (util/atomic_file.h), so
-// a reader never sees a half-written file. An image is finished when its
-// three non-preview files exist.
+// Every file is written to a unique temporary and renamed
+// (util/atomic_file.h), so a reader never sees a half-written file. An image
+// is finished when its three non-preview files pass CheckPriorOutputs.
 #pragma once
 
 #include "colmap/mvs/dvp/util/grid.h"
@@ -95,6 +95,14 @@ std::string PreviewPath(const std::string& priors_dir,
 // True when the label map, edge map and depth of the image all exist.
 bool PriorOutputsExist(const std::string& priors_dir,
                        const std::string& image_name);
+
+// Why the image's prior is no finished output, or "" when it is: the label
+// map, edge map and depth must all exist, read strictly, be width x height
+// (the image's size) and hold finite values.
+std::string CheckPriorOutputs(const std::string& priors_dir,
+                              const std::string& image_name,
+                              int width,
+                              int height);
 
 }  // namespace dvp
 }  // namespace mvs

@@ -8,6 +8,7 @@ add_library(colmap_dvp_stereo STATIC
   views.h views.cc
   work_queue.h
   workers.h workers.cc
+  pass_checkpoint.h pass_checkpoint.cc
   patch_match_controller.h patch_match_controller.cc)
 target_include_directories(colmap_dvp_stereo PUBLIC "${PROJECT_SOURCE_DIR}/src")
 # The controller knows the priors only through their file format (prior_io).

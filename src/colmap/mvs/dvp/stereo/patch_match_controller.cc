@@ -10,6 +10,7 @@
 #include "colmap/mvs/dvp/stereo/image_pyramid.h"
 #include "colmap/mvs/dvp/stereo/work_queue.h"
 #include "colmap/util/logging.h"
+#include "colmap/util/misc.h"
 #include "colmap/util/string.h"
 
 namespace colmap {
@@ -27,6 +28,18 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
 }
 
 }  // namespace
+
+MapType DvpPatchMatchController::MapTypeOf(const Pass& pass) {
+  return pass.geometric ? MapType::kGeometric : MapType::kPhotometric;
+}
+
+// The depths of a problem's planes, the source depths of the next pass.
+void DvpPatchMatchController::SetDepthImage(const HostImage& gray, ProblemState* st) {
+  st->depth_image.width = gray.width;
+  st->depth_image.height = gray.height;
+  st->depth_image.data.resize(st->planes.size());
+  for (size_t k = 0; k < st->planes.size(); ++k) st->depth_image.data[k] = st->planes[k].depth;
+}
 
 DvpPatchMatchController::DvpPatchMatchController(const DvpPatchMatchOptions& options,
                                                  std::string workspace_path,
@@ -46,7 +59,13 @@ DvpRunSummary DvpPatchMatchController::Run() {
   ReadWorkspace();
   ReadProblems();
   FindFinishedProblems();
-  if (summary_.num_skipped == summary_.num_problems) {
+  FindInvolvedImages();
+  ChooseNumScales();
+  BuildSchedule();
+  checkpoints_ = std::make_unique<PassCheckpoints>(workspace_->ResumeDir());
+  if (summary_.num_skipped == summary_.num_problems &&
+      checkpoints_->ReadManifest().rfind(Fingerprint(), 0) != 0) {
+    checkpoints_->RemoveAll();
     LOG(INFO) << "All " << summary_.num_problems << " problems have their outputs already; "
               << "nothing to do (--DvpPatchMatchStereo.overwrite 1 recomputes them).";
     return summary_;
@@ -54,14 +73,15 @@ DvpRunSummary DvpPatchMatchController::Run() {
   // Backends: created only once there is work, so that a finished
   // workspace resumes without touching a GPU.
   CreateWorkers();
-  FindInvolvedImages();
-  ChooseNumScales();
   CheckPriorsExist();
   ReadViews();
+  PlanResume();
   LOG(INFO) << "dvp_patch_match_stereo: " << problems_.size() << " problems ("
             << summary_.num_skipped << " already done), " << num_scales_
             << " scale(s), backend " << summary_.backend;
   RunSchedule();
+  VerifyOutputs();
+  checkpoints_->RemoveAll();
   summary_.seconds = SecondsSince(start);
   LOG(INFO) << StringPrintf("dvp_patch_match_stereo finished %d problems in %.1f s",
                             summary_.num_problems - summary_.num_skipped, summary_.seconds);
@@ -97,12 +117,21 @@ void DvpPatchMatchController::ReadProblems() {
   }
 }
 
+// A final map that exists but fails the check is named and recomputed.
 void DvpPatchMatchController::FindFinishedProblems() {
   summary_.num_problems = static_cast<int>(problems_.size());
-  done_.assign(problems_.size(), false);
+  finished_.assign(problems_.size(), false);
   for (size_t i = 0; i < problems_.size(); ++i) {
-    done_[i] = !options_.overwrite && workspace_->HasMaps(problems_[i].ref_image_idx, output_type_);
-    if (done_[i]) ++summary_.num_skipped;
+    if (options_.overwrite) continue;
+    const int r = problems_[i].ref_image_idx;
+    const std::string why = workspace_->CheckMaps(r, output_type_);
+    finished_[i] = why.empty();
+    if (finished_[i]) {
+      ++summary_.num_skipped;
+    } else if (ExistsFile(workspace_->DepthMapPath(r, output_type_)) ||
+               ExistsFile(workspace_->NormalMapPath(r, output_type_))) {
+      LOG(WARNING) << why << "; recomputing " << workspace_->ImageName(r) << ".";
+    }
   }
 }
 
@@ -155,6 +184,142 @@ void DvpPatchMatchController::CheckPriorsExist() const {
                   "dvp_prior_extractor first to use it).";
 }
 
+void DvpPatchMatchController::BuildSchedule() {
+  schedule_.clear();
+  int index = 0;
+  for (int scale = num_scales_ - 1; scale >= 0; --scale) {
+    // The maps are written at the finest scale, by the last pass of each
+    // type: photometric maps by the photometric pass, geometric ones by
+    // the last geometric pass.
+    schedule_.push_back({index++, scale, /*geometric=*/false, "photometric", scale == 0});
+    if (!options_.geom_consistency) continue;
+    for (int g = 0; g < options_.num_geom_passes; ++g) {
+      const bool last = g + 1 == options_.num_geom_passes;
+      schedule_.push_back({index++, scale, /*geometric=*/true,
+                           last ? "geometric-final" : "geometric", scale == 0 && last});
+    }
+  }
+}
+
+std::string DvpPatchMatchController::Fingerprint() const {
+  std::vector<std::string> problems;
+  for (const StereoProblem& p : problems_) {
+    std::string line = workspace_->ImageName(p.ref_image_idx) + ":";
+    for (int src : p.src_image_idxs) line += " " + workspace_->ImageName(src);
+    problems.push_back(line);
+  }
+  const bool priors = (options_.NeedsLabels() || options_.NeedsPriorDepth()) &&
+                      workspace_->HasPriors();
+  return RunFingerprint(options_.ToKernelParams(), num_scales_, options_.geom_consistency,
+                        options_.num_geom_passes, options_.max_image_size,
+                        options_.init_from_prior_depth, priors ? workspace_->PriorsDir() : "",
+                        problems);
+}
+
+// Resumes the run whose states are on disk when it is this run (same
+// fingerprint) and they are intact; otherwise starts over and records this
+// run. Problems finished before the run began are listed in its manifest.
+void DvpPatchMatchController::PlanResume() {
+  constexpr char kDoneBefore[] = "done before: ";
+  const std::string fingerprint = Fingerprint();
+  const std::string manifest = checkpoints_->ReadManifest();
+  first_pass_ = 0;
+  if (!options_.overwrite && manifest.rfind(fingerprint, 0) == 0) {
+    done_before_.assign(problems_.size(), false);
+    bool intact = true;
+    for (size_t i = 0; i < problems_.size(); ++i) {
+      const std::string name = workspace_->ImageName(problems_[i].ref_image_idx);
+      done_before_[i] = manifest.find(std::string("\n") + kDoneBefore + name + "\n") != std::string::npos;
+      intact = intact && (!done_before_[i] || finished_[i]);
+    }
+    first_pass_ = LastCompletePass() + 1;
+    intact = intact && MapsOfPassesBeforeExist(first_pass_);
+    if (intact && (first_pass_ == 0 || LoadStatesOf(first_pass_ - 1))) {
+      summary_.resumed_from_pass = first_pass_;
+      LOG(INFO) << "Resuming an interrupted run at pass " << first_pass_ << " of "
+                << schedule_.size() << " from the states in " << checkpoints_->Dir() << ".";
+      ReadDoneDepths();
+      return;
+    }
+    LOG(WARNING) << "The pass states in " << checkpoints_->Dir()
+                 << " are incomplete; starting the run over.";
+  } else if (!manifest.empty()) {
+    LOG(WARNING) << "The pass states in " << checkpoints_->Dir()
+                 << " are of a run with other options or problems; starting over.";
+    // What that run finished is of its options: only what it found done stays.
+    for (size_t i = 0; i < problems_.size(); ++i) {
+      const std::string name = workspace_->ImageName(problems_[i].ref_image_idx);
+      if (!finished_[i] ||
+          manifest.find(std::string("\n") + kDoneBefore + name + "\n") != std::string::npos) {
+        continue;
+      }
+      LOG(WARNING) << "The maps of " << name
+                   << " are from that interrupted run; recomputing them.";
+      finished_[i] = false;
+      --summary_.num_skipped;
+    }
+  }
+  first_pass_ = 0;
+  done_before_ = finished_;
+  checkpoints_->RemoveAll();
+  std::string record = fingerprint;
+  for (size_t i = 0; i < problems_.size(); ++i) {
+    if (done_before_[i]) record += kDoneBefore + workspace_->ImageName(problems_[i].ref_image_idx) + "\n";
+  }
+  checkpoints_->WriteManifest(record);
+  ReadDoneDepths();
+}
+
+// The last pass that every problem of the run finished, or -1.
+int DvpPatchMatchController::LastCompletePass() const {
+  int last = -1;
+  for (const Pass& pass : schedule_) {
+    bool complete = true;
+    for (size_t i = 0; i < problems_.size() && complete; ++i) {
+      complete = done_before_[i] ||
+                 ExistsFile(checkpoints_->StatePath(
+                     workspace_->ImageName(problems_[i].ref_image_idx), pass.index));
+    }
+    if (complete) last = pass.index;
+  }
+  return last;
+}
+
+// Whether the maps that passes before first_pass wrote still pass the check.
+bool DvpPatchMatchController::MapsOfPassesBeforeExist(int first_pass) const {
+  for (const Pass& pass : schedule_) {
+    if (pass.index >= first_pass || !pass.write_maps) continue;
+    for (size_t i = 0; i < problems_.size(); ++i) {
+      if (done_before_[i]) continue;
+      const std::string why = workspace_->CheckMaps(problems_[i].ref_image_idx, MapTypeOf(pass));
+      if (!why.empty()) {
+        LOG(WARNING) << why << ".";
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// Every run problem's planes after `pass`, as that pass left them.
+bool DvpPatchMatchController::LoadStatesOf(int pass) {
+  for (size_t i = 0; i < problems_.size(); ++i) {
+    if (!done_before_[i] && !LoadState(i, schedule_[pass])) return false;
+  }
+  return true;
+}
+
+bool DvpPatchMatchController::LoadState(size_t problem_idx, const Pass& pass) {
+  const ViewInfo& ref = views_[problems_[problem_idx].ref_image_idx];
+  const HostImage& gray = ref.scales[pass.scale].gray;
+  ProblemState& st = states_[problem_idx];
+  if (!checkpoints_->Load(ref.name, pass.index, gray.width, gray.height, &st.planes)) {
+    return false;
+  }
+  SetDepthImage(gray, &st);
+  return true;
+}
+
 void DvpPatchMatchController::ReadViews() {
   const size_t num_images = workspace_->GetModel().images.size();
   std::vector<bool> is_ref(num_images, false);
@@ -169,33 +334,36 @@ void DvpPatchMatchController::ReadViews() {
       v.prior_depth = workspace_->ReadPriorDepth(idx);
     }
   }
-  for (size_t i = 0; i < problems_.size(); ++i) {
-    if (!done_[i]) continue;
-    const int r = problems_[i].ref_image_idx;
-    views_[r].done_depth = workspace_->ReadDepthMap(r, output_type_);
-  }
   states_.assign(problems_.size(), ProblemState());
   done_depth_at_scale_.assign(num_images, HostImage());
 }
 
+void DvpPatchMatchController::ReadDoneDepths() {
+  for (size_t i = 0; i < problems_.size(); ++i) {
+    if (!done_before_[i]) continue;
+    const int r = problems_[i].ref_image_idx;
+    views_[r].done_depth = workspace_->ReadDepthMap(r, output_type_);
+  }
+}
+
 void DvpPatchMatchController::RunSchedule() {
-  int pass_index = 0;
-  for (int scale = num_scales_ - 1; scale >= 0; --scale) {
-    for (size_t i = 0; i < problems_.size(); ++i) {
-      if (!done_[i]) continue;
-      const int r = problems_[i].ref_image_idx;
-      const ImageScale& s = views_[r].scales[scale];
-      done_depth_at_scale_[r] = ResampleNearest(views_[r].done_depth, s.gray.width, s.gray.height);
+  int scale = -1;
+  for (const Pass& pass : schedule_) {
+    if (pass.index < first_pass_) continue;
+    if (pass.scale != scale) {
+      scale = pass.scale;
+      for (size_t i = 0; i < problems_.size(); ++i) {
+        if (!done_before_[i]) continue;
+        const int r = problems_[i].ref_image_idx;
+        const ImageScale& s = views_[r].scales[scale];
+        done_depth_at_scale_[r] =
+            ResampleNearest(views_[r].done_depth, s.gray.width, s.gray.height);
+      }
     }
-    // The maps are written at the finest scale, by the last pass of each
-    // type: photometric maps by the photometric pass, geometric ones by
-    // the last geometric pass.
-    RunPass({pass_index++, scale, /*geometric=*/false, "photometric", scale == 0});
-    if (!options_.geom_consistency) continue;
-    for (int g = 0; g < options_.num_geom_passes; ++g) {
-      const bool last = g + 1 == options_.num_geom_passes;
-      RunPass({pass_index++, scale, /*geometric=*/true, last ? "geometric-final" : "geometric",
-               scale == 0 && last});
+    RunPass(pass);
+    // Every problem has finished this pass: nothing reads the one before.
+    for (size_t i = 0; i < problems_.size() && pass.index > 0; ++i) {
+      checkpoints_->Remove(workspace_->ImageName(problems_[i].ref_image_idx), pass.index - 1);
     }
   }
 }
@@ -205,8 +373,39 @@ void DvpPatchMatchController::RunPass(const Pass& pass) {
   // pass (the order of problems and workers then cannot change results).
   const std::vector<HostImage> source_depths = SnapshotSourceDepths(pass.scale);
   RunOnWorkers(problems_.size(), backends_.size(), [&](size_t worker, size_t i) {
-    if (!done_[i]) ProcessProblem(worker, i, pass, source_depths);
+    if (done_before_[i] || ResumeProblem(i, pass)) return;
+    ProcessProblem(worker, i, pass, source_depths);
   });
+}
+
+// A problem of the pass a run resumes at that finished it before the run
+// was killed: its saved planes, and its maps if the pass writes maps.
+bool DvpPatchMatchController::ResumeProblem(size_t problem_idx, const Pass& pass) {
+  if (summary_.resumed_from_pass != pass.index) return false;
+  const int r = problems_[problem_idx].ref_image_idx;
+  if (pass.write_maps && !workspace_->CheckMaps(r, MapTypeOf(pass)).empty()) return false;
+  if (!LoadState(problem_idx, pass)) return false;
+  std::lock_guard<std::mutex> lock(log_mutex_);
+  LOG(INFO) << StringPrintf("[scale %d/%d, %s] %s: finished before the interruption",
+                            num_scales_ - pass.scale, num_scales_, pass.name,
+                            workspace_->ImageName(r).c_str());
+  return true;
+}
+
+// Every output of the run is read back: a run whose maps did not reach the
+// disk intact does not end as a success.
+void DvpPatchMatchController::VerifyOutputs() const {
+  for (const Pass& pass : schedule_) {
+    if (!pass.write_maps) continue;
+    for (size_t i = 0; i < problems_.size(); ++i) {
+      if (done_before_[i] && MapTypeOf(pass) != output_type_) continue;
+      const std::string why = workspace_->CheckMaps(problems_[i].ref_image_idx, MapTypeOf(pass));
+      if (!why.empty()) {
+        throw std::runtime_error("An output of this run did not reach the disk intact: " + why +
+                                 ". Is the disk full? Rerun to recompute it.");
+      }
+    }
+  }
 }
 
 // Latest depth of an image at the current scale, for geometric terms;
@@ -215,7 +414,7 @@ void DvpPatchMatchController::RunPass(const Pass& pass) {
 const HostImage* DvpPatchMatchController::LatestDepth(int image_idx) const {
   for (size_t i = 0; i < problems_.size(); ++i) {
     if (problems_[i].ref_image_idx != image_idx) continue;
-    if (done_[i]) return nullptr;
+    if (done_before_[i]) return nullptr;
     return states_[i].depth_image.Empty() ? nullptr : &states_[i].depth_image;
   }
   return nullptr;
@@ -275,15 +474,13 @@ void DvpPatchMatchController::ProcessProblem(size_t worker, size_t problem_idx, 
   PassResult result = backends_[worker]->RunPass(pp);
   ProblemState& st = states_[problem_idx];
   st.planes = std::move(result.planes);
-  st.depth_image.width = rs.gray.width;
-  st.depth_image.height = rs.gray.height;
-  st.depth_image.data.resize(st.planes.size());
-  for (size_t k = 0; k < st.planes.size(); ++k) st.depth_image.data[k] = st.planes[k].depth;
+  SetDepthImage(rs.gray, &st);
   if (pass.write_maps) {
-    workspace_->WriteMaps(problem.ref_image_idx,
-                          pass.geometric ? MapType::kGeometric : MapType::kPhotometric,
-                          rs.gray.width, rs.gray.height, result.filtered_depth, st.planes);
+    workspace_->WriteMaps(problem.ref_image_idx, MapTypeOf(pass), rs.gray.width, rs.gray.height,
+                          result.filtered_depth, st.planes);
   }
+  // After the maps: a saved state says that the problem finished the pass.
+  checkpoints_->Save(ref.name, pass.index, rs.gray.width, rs.gray.height, st.planes);
   LogPass(worker, problem_idx, pass, pp.params, result, SecondsSince(start));
 }
 

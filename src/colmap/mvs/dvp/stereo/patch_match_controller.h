@@ -3,7 +3,16 @@
 // COLMAP's PatchMatchController: read the workspace, read the problems,
 // run the coarse-to-fine schedule of passes over all problems on the chosen
 // backends, process one problem of a pass at a time. Every file goes
-// through DvpWorkspace.
+// through DvpWorkspace, the pass states of a resumable run through
+// PassCheckpoints.
+//
+// Resume: a problem whose final maps pass DvpWorkspace::CheckMaps is
+// finished; others are (re)computed, with a warning naming a map that
+// failed the check. A run killed part way resumes from the pass states it
+// saved (same fingerprint), and then writes the maps an uninterrupted run
+// writes, byte for byte. Problems finished before a run began (no states:
+// an earlier run, another configuration) lend their final depth maps to
+// the others as source depths in every pass.
 #pragma once
 
 #include <memory>
@@ -12,6 +21,7 @@
 #include <vector>
 
 #include "colmap/mvs/dvp/kernel/backend.h"
+#include "colmap/mvs/dvp/stereo/pass_checkpoint.h"
 #include "colmap/mvs/dvp/stereo/patch_match_options.h"
 #include "colmap/mvs/dvp/stereo/problem_config.h"
 #include "colmap/mvs/dvp/stereo/views.h"
@@ -25,6 +35,7 @@ namespace dvp {
 struct DvpRunSummary {
   int num_problems = 0;
   int num_skipped = 0;  // outputs existed already (resume)
+  int resumed_from_pass = -1;  // the first pass this run computed, if it resumed
   int num_scales = 0;
   std::string backend;
   double seconds = 0;
@@ -54,6 +65,8 @@ class DvpPatchMatchController {
     std::vector<Plane> planes;
     HostImage depth_image;  // unfiltered depth (the source depth of others)
   };
+  static MapType MapTypeOf(const Pass& pass);
+  static void SetDepthImage(const HostImage& gray, ProblemState* st);
 
   void ReadWorkspace();
   void ReadProblems();
@@ -61,10 +74,20 @@ class DvpPatchMatchController {
   void CreateWorkers();
   void FindInvolvedImages();
   void ChooseNumScales();
+  void BuildSchedule();
+  std::string Fingerprint() const;
+  void PlanResume();
+  int LastCompletePass() const;
+  bool MapsOfPassesBeforeExist(int first_pass) const;
+  bool LoadStatesOf(int pass);
+  bool LoadState(size_t problem_idx, const Pass& pass);
   void ReadViews();
+  void ReadDoneDepths();
   void CheckPriorsExist() const;
   void RunSchedule();
   void RunPass(const Pass& pass);
+  bool ResumeProblem(size_t problem_idx, const Pass& pass);
+  void VerifyOutputs() const;
   const HostImage* LatestDepth(int image_idx) const;
   std::vector<HostImage> SnapshotSourceDepths(int scale) const;
   void ProcessProblem(size_t worker, size_t problem_idx, const Pass& pass,
@@ -83,7 +106,11 @@ class DvpPatchMatchController {
 
   std::unique_ptr<DvpWorkspace> workspace_;
   std::vector<StereoProblem> problems_;
-  std::vector<bool> done_;  // outputs exist (resume)
+  std::vector<bool> finished_;     // final maps exist and pass the check
+  std::vector<bool> done_before_;  // finished before this run began (no pass states)
+  std::vector<Pass> schedule_;
+  std::unique_ptr<PassCheckpoints> checkpoints_;
+  int first_pass_ = 0;  // the first pass to run (> 0 when resuming)
   std::vector<std::pair<float, float>> depth_ranges_;
   std::vector<int> involved_;  // every reference and source image, sorted
   std::vector<ViewInfo> views_;

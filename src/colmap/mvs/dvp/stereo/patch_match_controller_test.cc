@@ -9,6 +9,7 @@
 #include <condition_variable>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 
@@ -16,6 +17,7 @@
 
 #include "colmap/mvs/dvp/kernel/backend.h"
 #include "colmap/mvs/dvp/kernel/test_scene.h"
+#include "colmap/mvs/dvp/util/process_lock.h"
 #include "colmap/mvs/mat.h"
 #include "colmap/scene/reconstruction.h"
 #include "colmap/sensor/bitmap.h"
@@ -97,6 +99,19 @@ class DvpPatchMatchTest : public ::testing::Test {
   std::string Map(const std::string& kind, const std::string& name, const char* type) const {
     return (root_ / "stereo" / kind / (name + "." + type + ".bin")).string();
   }
+  // Every map of the run, as bytes.
+  std::vector<std::string> ReadAllMaps() const {
+    std::vector<std::string> bytes;
+    for (const char* kind : {"depth_maps", "normal_maps"}) {
+      for (const char* type : {"photometric", "geometric"}) {
+        for (int i = 0; i < 3; ++i) {
+          std::ifstream in(Map(kind, "view" + std::to_string(i) + ".png", type), std::ios::binary);
+          bytes.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+        }
+      }
+    }
+    return bytes;
+  }
   // Runs and returns the error message ("" on success).
   std::string RunAndCatch() {
     try {
@@ -164,13 +179,29 @@ TEST_F(DvpPatchMatchTest, ResumeSkipsFinishedProblems) {
   EXPECT_TRUE(fs::exists(Map("depth_maps", "view1.png", "geometric")));
 }
 
-TEST_F(DvpPatchMatchTest, CorruptFinishedOutputIsNamedOnResume) {
+// A finished output is skipped only once it passes the check; a truncated,
+// wrong-sized or non-finite map, or one without its normal map, is
+// recomputed (with a warning naming it).
+TEST_F(DvpPatchMatchTest, ResumeRecomputesFinishedOutputsThatFailTheCheck) {
   ASSERT_EQ(RunAndCatch(), "");
-  fs::remove(Map("depth_maps", "view0.png", "geometric"));  // view0 is to be recomputed
-  std::ofstream(Map("depth_maps", "view2.png", "geometric")) << "96&72&1&short";
-  const std::string error = RunAndCatch();
-  EXPECT_NE(error.find("view2.png.geometric.bin"), std::string::npos) << error;
-  EXPECT_NE(error.find("overwrite"), std::string::npos) << error;
+  const std::vector<std::string> good = ReadAllMaps();
+  std::ofstream(Map("depth_maps", "view0.png", "geometric"), std::ios::trunc) << "96&72&1&short";
+  Mat<float> nan_map(kW, kH, 1);
+  nan_map.Fill(std::numeric_limits<float>::quiet_NaN());
+  nan_map.Write(Map("depth_maps", "view1.png", "geometric"));
+  fs::remove(Map("normal_maps", "view2.png", "geometric"));
+  const DvpRunSummary again = RunDvpPatchMatch(options_, root_.string());
+  EXPECT_EQ(again.num_skipped, 0);
+  EXPECT_TRUE(ReadAllMaps() == good);  // recomputed from the same inputs, so the same maps
+  Mat<float> small(kW / 2, kH, 1);
+  small.Fill(1.0f);
+  small.Write(Map("depth_maps", "view1.png", "geometric"));
+  EXPECT_EQ(RunDvpPatchMatch(options_, root_.string()).num_skipped, 2);
+  Mat<float> redone;
+  redone.Read(Map("depth_maps", "view1.png", "geometric"));
+  EXPECT_EQ(redone.GetWidth(), static_cast<size_t>(kW));
+  const std::vector<std::string> after = ReadAllMaps();
+  EXPECT_TRUE(after[3] == good[3] && after[5] == good[5]);  // view0's and view2's, untouched
 }
 
 TEST_F(DvpPatchMatchTest, MissingPriorFileIsNamed) {
@@ -354,6 +385,109 @@ TEST_P(DvpMultiWorkerTest, WritesTheMapsOfOneWorker) {
     EXPECT_GT(both, 1500) << "view" << i;
     EXPECT_GE(agree, 0.99 * both) << "view" << i;
   }
+}
+
+// A backend that dies (throws, as a kill stops a run) at its n-th pass.
+class DyingBackend : public Backend {
+ public:
+  explicit DyingBackend(int die_at) : die_at_(die_at), cpu_(CreateCpuBackend(1)) {}
+  std::string Name() const override { return "cpu"; }
+  PassResult RunPass(const PassProblem& problem) override {
+    if (++num_passes_ == die_at_) throw std::runtime_error("killed");
+    return cpu_->RunPass(problem);
+  }
+
+ private:
+  int die_at_, num_passes_ = 0;
+  std::unique_ptr<Backend> cpu_;
+};
+
+BackendFactory DyingWorker(int die_at) {
+  return [die_at] {
+    std::vector<std::unique_ptr<Backend>> workers;
+    workers.push_back(std::make_unique<DyingBackend>(die_at));
+    return workers;
+  };
+}
+
+// Killed at any pass of any problem (3 problems, a photometric and a
+// geometric pass each, at one scale or two), a run resumes from its pass
+// states and writes the maps of an uninterrupted run, byte for byte.
+TEST_F(DvpPatchMatchTest, ARunKilledAtAnyPassResumesToTheMapsOfAnUninterruptedOne) {
+  options_.kernel.num_iterations = 1;
+  for (const int num_scales : {1, 2}) {
+    options_.num_scales = num_scales;
+    options_.overwrite = true;
+    ASSERT_EQ(RunAndCatch(), "");
+    const std::vector<std::string> uninterrupted = ReadAllMaps();
+    EXPECT_FALSE(fs::exists(root_ / "stereo" / "dvp_resume"));
+    const int num_passes = 3 * 2 * num_scales;
+    // 1 scale: in the photometric pass, the first and the last geometric
+    // problem; 2 scales: in the coarse geometric, fine photometric and fine
+    // geometric pass.
+    for (int die_at = num_scales == 1 ? 2 : 5; die_at <= num_passes; die_at += 3 - num_scales % 2) {
+      options_.overwrite = true;
+      EXPECT_THROW(RunDvpPatchMatch(options_, root_.string(), "COLMAP", "", DyingWorker(die_at)),
+                   std::runtime_error);
+      options_.overwrite = false;
+      const DvpRunSummary resumed = RunDvpPatchMatch(options_, root_.string());
+      EXPECT_EQ(resumed.resumed_from_pass, (die_at - 1) / 3) << "killed at pass " << die_at;
+      EXPECT_TRUE(ReadAllMaps() == uninterrupted) << num_scales << " scales, killed at " << die_at;
+      EXPECT_FALSE(fs::exists(root_ / "stereo" / "dvp_resume"));
+    }
+  }
+}
+
+// Pass states of a run with other options are not used, nor the maps that
+// run finished before it was killed.
+TEST_F(DvpPatchMatchTest, AResumeWithOtherOptionsStartsOver) {
+  EXPECT_THROW(RunDvpPatchMatch(options_, root_.string(), "COLMAP", "", DyingWorker(5)),
+               std::runtime_error);
+  options_.kernel.seed = 7;
+  const DvpRunSummary summary = RunDvpPatchMatch(options_, root_.string());
+  EXPECT_EQ(summary.resumed_from_pass, -1);
+  const std::vector<std::string> after_restart = ReadAllMaps();
+  options_.overwrite = true;
+  RunDvpPatchMatch(options_, root_.string());
+  EXPECT_TRUE(ReadAllMaps() == after_restart);
+}
+
+TEST_F(DvpPatchMatchTest, ASecondRunOnTheWorkspaceIsRefusedByName) {
+  const ProcessLock lock((root_ / "stereo" / ".dvp_patch_match_stereo.lock").string(),
+                         "dvp_patch_match_stereo");
+  const std::string error = RunAndCatch();
+  EXPECT_NE(error.find("Another dvp_patch_match_stereo"), std::string::npos) << error;
+  EXPECT_FALSE(fs::exists(Map("depth_maps", "view0.png", "photometric")));
+}
+
+TEST_F(DvpPatchMatchTest, ConfigDuplicatesAndSelfSourcesAreComputedOnce) {
+  std::ofstream(root_ / "stereo" / "patch-match.cfg", std::ios::trunc)
+      << "view0.png\nview0.png, view1.png, view1.png\nview1.png\n__all__\nview0.png\n"
+         "view2.png\n";
+  PassLog log;
+  const DvpRunSummary summary =
+      RunDvpPatchMatch(options_, root_.string(), "COLMAP", "", RecordingWorkers(1, &log));
+  EXPECT_EQ(summary.num_problems, 2);
+  EXPECT_EQ(PassesPerImage(log), std::vector<int>(2, 2));
+}
+
+TEST_F(DvpPatchMatchTest, GpuIndicesTheCpuBackendCannotUseAreRejected) {
+  for (const char* spec : {"5", "0", "abc", "1.5", "-2"}) {
+    options_.gpu_index = spec;
+    EXPECT_NE(RunAndCatch().find("DvpPatchMatchStereo.gpu_index"), std::string::npos) << spec;
+  }
+  options_.gpu_index = "";
+  EXPECT_EQ(RunAndCatch(), "");
+}
+
+TEST_F(DvpPatchMatchTest, AnImageOfAnotherSizeThanItsCameraIsNamed) {
+  Bitmap bitmap;
+  bitmap.Allocate(kW / 2, kH / 2, /*as_rgb=*/false);
+  bitmap.Fill(BitmapColor<uint8_t>(128));
+  ASSERT_TRUE(bitmap.Write((root_ / "images" / "view1.png").string()));
+  const std::string error = RunAndCatch();
+  EXPECT_NE(error.find("view1.png is 48x36 but its camera in sparse/ is 96x72"), std::string::npos)
+      << error;
 }
 
 INSTANTIATE_TEST_SUITE_P(GpuIndex, DvpMultiWorkerTest, ::testing::Values("0,0", "0,1"),

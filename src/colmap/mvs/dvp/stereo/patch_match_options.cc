@@ -6,6 +6,7 @@
 
 #include "colmap/math/math.h"
 #include "colmap/mvs/dvp/kernel/matching_cost.h"
+#include "colmap/util/string.h"
 
 namespace colmap {
 namespace mvs {
@@ -74,6 +75,12 @@ void DvpPatchMatchOptions::Check() const {
     throw std::invalid_argument("--DvpPatchMatchStereo.backend is '" + backend +
                                 "'; it must be auto, cuda or cpu.");
   }
+  const std::vector<int> gpus = GpuIndices();  // its syntax, on every backend
+  if (backend == "cpu" && !gpus.empty()) {
+    throw std::invalid_argument("--DvpPatchMatchStereo.gpu_index " + gpu_index +
+                                " names GPUs, but --DvpPatchMatchStereo.backend is cpu; pass "
+                                "gpu_index -1 (the CPU backend takes no GPU index).");
+  }
   CheckRange("num_scales", num_scales, -1, 8);
   if (num_scales == 0) throw std::invalid_argument("--DvpPatchMatchStereo.num_scales must not be 0.");
   CheckRange("coarsest_max_size", coarsest_max_size, 16, 100000);
@@ -88,6 +95,25 @@ void DvpPatchMatchOptions::Check() const {
   CheckRange("planar_prior_depth_sigma", kernel.planar_prior_depth_sigma, 1e-4f, 1.0f);
   CheckRange("planar_prior_normal_sigma_deg", planar_prior_normal_sigma_deg, 0.1, 90.0);
   CheckKernelParams(kernel);
+}
+
+std::vector<int> DvpPatchMatchOptions::GpuIndices() const {
+  std::string spec = gpu_index;
+  StringTrim(&spec);
+  if (spec.empty() || spec == "-1") return {};
+  std::vector<int> gpus;
+  for (std::string item : StringSplit(spec, ",")) {
+    StringTrim(&item);
+    const bool digits = !item.empty() && item.size() <= 4 &&
+                        item.find_first_not_of("0123456789") == std::string::npos;
+    if (!digits) {
+      throw std::invalid_argument("--DvpPatchMatchStereo.gpu_index '" + gpu_index +
+                                  "' is not -1 or a comma-separated list of GPU indices "
+                                  "(0, 1, ...).");
+    }
+    gpus.push_back(std::stoi(item));
+  }
+  return gpus;
 }
 
 KernelParams DvpPatchMatchOptions::ToKernelParams() const {

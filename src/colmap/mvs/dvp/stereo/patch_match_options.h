@@ -8,6 +8,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "colmap/mvs/dvp/kernel/pass_context.h"
 
@@ -18,7 +19,9 @@ namespace dvp {
 struct DvpPatchMatchOptions {
   // Workspace, as in PatchMatchStereo.
   int max_image_size = -1;
-  std::string gpu_index = "-1";   // comma-separated; -1: all GPUs
+  // Comma-separated GPU indices; -1 (or empty): all GPUs. The CPU backend
+  // takes only -1 or empty: a GPU index there would be silently ignored.
+  std::string gpu_index = "-1";
   std::string backend = "auto";   // auto (CUDA if present, else CPU) | cuda | cpu
   int num_threads = -1;           // CPU backend threads; -1: all cores
   // GB of images kept in memory, as in PatchMatchStereo. Not used yet: a run
@@ -60,6 +63,11 @@ struct DvpPatchMatchOptions {
 
   // Throws std::invalid_argument naming the option and the valid range.
   void Check() const;
+
+  // gpu_index as numbers: empty for -1 or empty (all GPUs). Throws
+  // std::invalid_argument naming the option when it is no list of integers
+  // >= 0 (or -1 alone).
+  std::vector<int> GpuIndices() const;
 
   // `kernel` with the switches and the perturbation applied (the depth range,
   // anchor radius and per-pass fields are the controller's to fill in).

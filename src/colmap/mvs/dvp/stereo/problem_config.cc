@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <stdexcept>
 
 #include "colmap/math/math.h"
+#include "colmap/util/logging.h"
 #include "colmap/util/string.h"
 
 namespace colmap {
@@ -26,6 +28,29 @@ int ImageIdx(const Model& model, const std::string& name, const std::string& pat
                            "' is not in the sparse model (sparse/images.*).");
 }
 
+std::string Where(const std::string& path, int line) {
+  return path + ":" + std::to_string(line) + ": ";
+}
+
+// Explicit sources: the reference itself and repeated names are dropped
+// with a warning (a view matched against itself would win every cost).
+std::vector<int> ExplicitSources(const Model& model, const std::vector<std::string>& names,
+                                 int ref_image_idx, const std::string& path, int line) {
+  std::vector<int> sources;
+  for (const std::string& name : names) {
+    const int idx = ImageIdx(model, name, path, line);
+    if (idx == ref_image_idx) {
+      LOG(WARNING) << Where(path, line) << name
+                   << " is listed as a source of itself; ignoring that entry.";
+    } else if (std::find(sources.begin(), sources.end(), idx) != sources.end()) {
+      LOG(WARNING) << Where(path, line) << "source " << name << " is listed twice; using it once.";
+    } else {
+      sources.push_back(idx);
+    }
+  }
+  return sources;
+}
+
 }  // namespace
 
 std::vector<StereoProblem> ReadStereoProblems(const Model& model, const std::string& config_path,
@@ -40,6 +65,7 @@ std::vector<StereoProblem> ReadStereoProblems(const Model& model, const std::str
   const float min_angle = static_cast<float>(DegToRad(min_triangulation_angle_deg));
 
   std::vector<StereoProblem> problems;
+  std::map<int, int> ref_lines;  // reference image -> its line
   std::string line, ref_name;
   int line_number = 0, ref_line = 0;
   while (std::getline(file, line)) {
@@ -87,11 +113,18 @@ std::vector<StereoProblem> ReadStereoProblems(const Model& model, const std::str
         problem.src_image_idxs.push_back(candidates[i].first);
       }
     } else {
-      for (const std::string& name : items) {
-        problem.src_image_idxs.push_back(ImageIdx(model, name, config_path, line_number));
-      }
+      problem.src_image_idxs =
+          ExplicitSources(model, items, problem.ref_image_idx, config_path, line_number);
     }
     ref_name.clear();
+    const auto first = ref_lines.emplace(problem.ref_image_idx, ref_line);
+    if (!first.second) {
+      LOG(WARNING) << Where(config_path, ref_line) << "reference "
+                   << model.GetImageName(problem.ref_image_idx) << " was listed at line "
+                   << first.first->second << " already; ignoring this entry (each problem is "
+                   << "computed once, as first listed).";
+      continue;
+    }
     problems.push_back(std::move(problem));
   }
   if (!ref_name.empty()) {

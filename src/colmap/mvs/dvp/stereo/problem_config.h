@@ -20,7 +20,9 @@ struct StereoProblem {
 };
 
 // Throws std::runtime_error naming the file and line for unknown images or a
-// reference without a source line.
+// reference without a source line. Warns, naming the line, and computes
+// once: a reference listed again (the first entry counts), a source listed
+// twice; a reference listed as its own source is dropped from its sources.
 std::vector<StereoProblem> ReadStereoProblems(const Model& model, const std::string& config_path,
                                               double min_triangulation_angle_deg);
 

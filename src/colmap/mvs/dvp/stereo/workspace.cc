@@ -2,13 +2,15 @@
 #include "colmap/mvs/dvp/stereo/workspace.h"
 
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 #include "colmap/mvs/dvp/priors/prior_io.h"
 #include "colmap/mvs/dvp/stereo/image_pyramid.h"
 #include "colmap/mvs/dvp/util/atomic_file.h"
 #include "colmap/mvs/dvp/util/gray_image.h"
-#include "colmap/mvs/mat.h"
+#include "colmap/mvs/dvp/util/mat_file.h"
+#include "colmap/mvs/dvp/util/sparse_model.h"
 #include "colmap/util/misc.h"
 #include "colmap/util/string.h"
 
@@ -25,11 +27,29 @@ HostImage ToHostImage(Grid<float> grid) {
   return image;
 }
 
-void WriteMatAtomically(const Mat<float>& mat, const std::string& path) {
-  WriteAtomically(path, [&mat](const std::string& tmp) {
-    mat.Write(tmp);
-    return true;
-  });
+// Why `path` is no map of width x height x depth, or "".
+std::string CheckMapFile(const std::string& path, const char* what, int width, int height,
+                         int depth) {
+  if (!ExistsFile(path)) return path + " is missing";
+  FloatMat mat;
+  try {
+    mat = ReadMatFile(path, what);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  if (mat.width != width || mat.height != height || mat.depth != depth) {
+    return StringPrintf("%s is %dx%dx%d, not %dx%dx%d (its image's working size)", path.c_str(),
+                        mat.width, mat.height, mat.depth, width, height, depth);
+  }
+  for (const float v : mat.data) {
+    if (!std::isfinite(v)) return path + " holds NaN or infinite values";
+  }
+  return "";
+}
+
+void RemoveQuietly(const std::string& path) {
+  std::error_code error;
+  std::filesystem::remove(path, error);
 }
 
 }  // namespace
@@ -52,13 +72,17 @@ DvpWorkspace::DvpWorkspace(const std::string& workspace_path,
   if (!ExistsDir(workspace_path)) {
     throw std::runtime_error("Workspace " + workspace_path + " does not exist.");
   }
-  const std::string stereo_path = JoinPaths(workspace_path, "stereo");
-  config_path_ = config_path.empty() ? JoinPaths(stereo_path, "patch-match.cfg") : config_path;
+  stereo_dir_ = JoinPaths(workspace_path, "stereo");
+  config_path_ = config_path.empty() ? JoinPaths(stereo_dir_, "patch-match.cfg") : config_path;
   priors_dir_ = prior_path.empty() ? PriorsDirectory(workspace_path) : prior_path;
-  depth_dir_ = JoinPaths(stereo_path, "depth_maps");
-  normal_dir_ = JoinPaths(stereo_path, "normal_maps");
-  CreateDirIfNotExists(depth_dir_);
-  CreateDirIfNotExists(normal_dir_);
+  depth_dir_ = JoinPaths(stereo_dir_, "depth_maps");
+  normal_dir_ = JoinPaths(stereo_dir_, "normal_maps");
+  lock_ = std::make_unique<ProcessLock>(JoinPaths(stereo_dir_, ".dvp_patch_match_stereo.lock"),
+                                        "dvp_patch_match_stereo");
+  for (const std::string& dir : {depth_dir_, normal_dir_, ResumeDir()}) {
+    CheckWritableDir(dir);
+    RemoveStaleTemporaries(dir);
+  }
   ReadModel(format, max_image_size);
 }
 
@@ -70,6 +94,7 @@ void DvpWorkspace::ReadModel(const std::string& format, int max_image_size) {
       throw std::runtime_error("No sparse model in " + sparse +
                                " (images.bin or images.txt); run colmap image_undistorter first.");
     }
+    ReadSparseModel(sparse);  // COLMAP's reader would accept a truncated one
   }
   model_.Read(workspace_path_, format);
   for (auto& image : model_.images) {
@@ -86,8 +111,9 @@ HostImage DvpWorkspace::ReadImage(int image_idx) const {
   const Image& image = model_.images.at(image_idx);
   const int width = static_cast<int>(image.GetWidth());
   const int height = static_cast<int>(image.GetHeight());
+  const auto [file_width, file_height] = original_sizes_.at(image_idx);
   const Grid<uint8_t> bytes = ReadGrayImage(
-      image.GetPath(), width, height,
+      image.GetPath(), file_width, file_height, width, height,
       "The workspace's images/ must hold every image of sparse/ (run colmap "
       "image_undistorter again).");
   HostImage gray;
@@ -160,8 +186,14 @@ std::string DvpWorkspace::NormalMapPath(int image_idx, MapType type) const {
   return JoinPaths(normal_dir_, ImageName(image_idx) + "." + MapTypeName(type) + ".bin");
 }
 
-bool DvpWorkspace::HasMaps(int image_idx, MapType type) const {
-  return ExistsFile(DepthMapPath(image_idx, type)) && ExistsFile(NormalMapPath(image_idx, type));
+std::string DvpWorkspace::ResumeDir() const { return JoinPaths(stereo_dir_, "dvp_resume"); }
+
+std::string DvpWorkspace::CheckMaps(int image_idx, MapType type) const {
+  const Image& image = model_.images.at(image_idx);
+  const int w = static_cast<int>(image.GetWidth()), h = static_cast<int>(image.GetHeight());
+  const std::string depth = CheckMapFile(DepthMapPath(image_idx, type), "depth map", w, h, 1);
+  if (!depth.empty()) return depth;
+  return CheckMapFile(NormalMapPath(image_idx, type), "normal map", w, h, 3);
 }
 
 HostImage DvpWorkspace::ReadDepthMap(int image_idx, MapType type) const {
@@ -177,22 +209,28 @@ HostImage DvpWorkspace::ReadDepthMap(int image_idx, MapType type) const {
 void DvpWorkspace::WriteMaps(int image_idx, MapType type, int width, int height,
                              const std::vector<float>& depth,
                              const std::vector<Plane>& planes) const {
-  Mat<float> depth_map(width, height, 1);
-  Mat<float> normal_map(width, height, 3);
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      const size_t i = static_cast<size_t>(y) * width + x;
-      const float d = depth[i] > 0 ? depth[i] : 0.0f;
-      depth_map.Set(y, x, d);
-      const Vec3 n = d > 0 ? planes[i].n : MakeVec3(0, 0, 0);
-      normal_map.Set(y, x, 0, n.x);
-      normal_map.Set(y, x, 1, n.y);
-      normal_map.Set(y, x, 2, n.z);
-    }
+  const size_t n = static_cast<size_t>(width) * height;
+  FloatMat depth_map{width, height, 1, std::vector<float>(n)};
+  FloatMat normal_map{width, height, 3, std::vector<float>(3 * n)};
+  for (size_t i = 0; i < n; ++i) {
+    const float d = depth[i] > 0 ? depth[i] : 0.0f;
+    depth_map.data[i] = d;
+    const Vec3 normal = d > 0 ? planes[i].n : MakeVec3(0, 0, 0);
+    normal_map.data[i] = normal.x;
+    normal_map.data[n + i] = normal.y;
+    normal_map.data[2 * n + i] = normal.z;
   }
-  // The normal map first: stereo_fusion and resume look at the depth map.
-  WriteMatAtomically(normal_map, NormalMapPath(image_idx, type));
-  WriteMatAtomically(depth_map, DepthMapPath(image_idx, type));
+  // The normal map first: stereo_fusion looks for maps by the depth map.
+  const std::string normal_path = NormalMapPath(image_idx, type);
+  const std::string depth_path = DepthMapPath(image_idx, type);
+  try {
+    WriteMatFile(normal_path, normal_map);
+    WriteMatFile(depth_path, depth_map);
+  } catch (...) {
+    RemoveQuietly(normal_path);
+    RemoveQuietly(depth_path);
+    throw;
+  }
 }
 
 }  // namespace dvp

@@ -3,15 +3,20 @@
 // touches them: the COLMAP dense workspace read as patch_match_stereo reads
 // it (sparse model, images, stereo/patch-match.cfg), the priors of
 // dvp_prior_extractor (through prior_io's paths and readers), and the depth
-// and normal maps it writes in COLMAP's format.
+// and normal maps it writes in COLMAP's format. It holds the workspace's
+// lock (stereo/.dvp_patch_match_stereo.lock) for its lifetime, so one run
+// at a time writes them; the pass states of a resumable run are
+// PassCheckpoints' (in ResumeDir()).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "colmap/mvs/dvp/kernel/backend.h"
 #include "colmap/mvs/dvp/stereo/problem_config.h"
+#include "colmap/mvs/dvp/util/process_lock.h"
 #include "colmap/mvs/model.h"
 
 namespace colmap {
@@ -24,11 +29,13 @@ const char* MapTypeName(MapType type);
 
 class DvpWorkspace {
  public:
-  // Checks the format and that the workspace holds a sparse model, reads
-  // it with its cameras downsized to max_image_size (> 0), and creates the
-  // output folders. An empty config_path is stereo/patch-match.cfg, an
-  // empty prior_path stereo/dvp_priors. Throws std::runtime_error naming
-  // the fix.
+  // Checks the format and that the workspace holds a readable sparse model
+  // (util/sparse_model), takes the workspace's lock, creates the output
+  // folders and checks that they are writable, removes what killed runs
+  // left there (temporaries), and reads the model with its cameras
+  // downsized to max_image_size (> 0). An empty config_path is
+  // stereo/patch-match.cfg, an empty prior_path stereo/dvp_priors. Throws
+  // naming the file and the fix.
   DvpWorkspace(const std::string& workspace_path, const std::string& workspace_format,
                const std::string& config_path, const std::string& prior_path,
                int max_image_size);
@@ -41,7 +48,8 @@ class DvpWorkspace {
   // patch-match.cfg, as patch_match_stereo reads it.
   std::vector<StereoProblem> ReadProblems(double min_triangulation_angle_deg) const;
 
-  // The image at its working size (max_image_size), gray levels 0..1.
+  // The image at its working size (max_image_size), gray levels 0..1. An
+  // image file of another size than its camera throws naming both.
   HostImage ReadImage(int image_idx) const;
 
   // Whether the priors folder exists (dvp_prior_extractor has run).
@@ -55,11 +63,16 @@ class DvpWorkspace {
   // Outputs: stereo/{depth,normal}_maps/<image>.<type>.bin.
   std::string DepthMapPath(int image_idx, MapType type) const;
   std::string NormalMapPath(int image_idx, MapType type) const;
-  bool HasMaps(int image_idx, MapType type) const;
+  std::string ResumeDir() const;
+  // Why the maps of an image are no finished output, or "" when they are:
+  // a missing or corrupt file, a size other than the image's working size,
+  // non-finite values, or a depth map without its normal map.
+  std::string CheckMaps(int image_idx, MapType type) const;
   // A finished problem's depth map (resume), read as strictly as the priors.
   HostImage ReadDepthMap(int image_idx, MapType type) const;
   // Writes the depth map (depth <= 0: 0, invalid) and the camera-frame
-  // normals of `planes` (0 where the depth is invalid), each atomically.
+  // normals of `planes` (0 where the depth is invalid), each atomically,
+  // the normal map first. If either write fails, neither map is left.
   void WriteMaps(int image_idx, MapType type, int width, int height,
                  const std::vector<float>& depth, const std::vector<Plane>& planes) const;
 
@@ -68,6 +81,8 @@ class DvpWorkspace {
   HostImage ReadPriorMap(const std::string& path, bool labels, int image_idx) const;
 
   std::string workspace_path_;
+  std::unique_ptr<ProcessLock> lock_;
+  std::string stereo_dir_;
   std::string config_path_;
   std::string priors_dir_;
   std::string depth_dir_;

@@ -1,14 +1,21 @@
 # File helpers shared by the priors, the stereo controller and the benchmark's
-# evaluator: atomic writes and the workspace image reader.
+# evaluator: checked atomic writes, the Mat and PNG writers built on them,
+# the per-workspace process lock, the checked sparse-model reader and the
+# workspace image reader.
 add_library(colmap_dvp_util STATIC
   grid.h
   atomic_file.h atomic_file.cc
+  mat_file.h mat_file.cc
+  png_file.h png_file.cc
+  process_lock.h process_lock.cc
+  sparse_model.h sparse_model.cc
   gray_image.h gray_image.cc)
 target_include_directories(colmap_dvp_util PUBLIC "${PROJECT_SOURCE_DIR}/src")
-target_link_libraries(colmap_dvp_util PUBLIC colmap_util colmap_sensor)
+target_link_libraries(colmap_dvp_util PUBLIC colmap_util colmap_sensor colmap_scene)
 
 if(DVP_TESTS_ENABLED)
   dvp_add_test(dvp_util_test
-    SRCS atomic_file_test.cc gray_image_test.cc
+    SRCS atomic_file_test.cc mat_file_test.cc process_lock_test.cc sparse_model_test.cc
+         gray_image_test.cc
     LINK_LIBS colmap_dvp_util)
 endif()

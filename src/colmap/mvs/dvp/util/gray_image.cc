@@ -36,9 +36,13 @@ Grid<uint8_t> ReadGrayImage(const std::string& path, const std::string& hint) {
   return ToGrid(ReadBitmap(path, hint));
 }
 
-Grid<uint8_t> ReadGrayImage(const std::string& path, int width, int height,
-                            const std::string& hint) {
+Grid<uint8_t> ReadGrayImage(const std::string& path, int file_width, int file_height,
+                            int width, int height, const std::string& hint) {
   Bitmap bitmap = ReadBitmap(path, hint);
+  THROW_CHECK(bitmap.Width() == file_width && bitmap.Height() == file_height)
+      << "Image " << path << " is " << bitmap.Width() << "x" << bitmap.Height()
+      << " but its camera in sparse/ is " << file_width << "x" << file_height
+      << ": the workspace is inconsistent. " << hint;
   if (bitmap.Width() != width || bitmap.Height() != height) {
     bitmap.Rescale(width, height);
   }

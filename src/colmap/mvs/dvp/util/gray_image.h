@@ -18,10 +18,13 @@ namespace dvp {
 Grid<uint8_t> ReadGrayImage(const std::string& path,
                             const std::string& hint = "");
 
-// The same, resized to width x height with Bitmap::Rescale when the file has
-// another size (max_image_size downsizes the workspace's cameras).
-Grid<uint8_t> ReadGrayImage(const std::string& path, int width, int height,
-                            const std::string& hint = "");
+// The same for an image whose camera says file_width x file_height: a file
+// of another size throws naming both sizes (the workspace is inconsistent;
+// rescaling it would silently change its intrinsics). The image is resized
+// to width x height with Bitmap::Rescale when they differ from the file's
+// (max_image_size downsizes the workspace's cameras).
+Grid<uint8_t> ReadGrayImage(const std::string& path, int file_width, int file_height,
+                            int width, int height, const std::string& hint = "");
 
 }  // namespace dvp
 }  // namespace mvs

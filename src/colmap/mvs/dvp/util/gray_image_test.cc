@@ -54,10 +54,18 @@ TEST(GrayImage, ReadsRowMajorTopRowFirst) {
 
 TEST(GrayImage, ResizesOnlyWhenTheSizeDiffers) {
   const std::string path = WriteRamp(NewDir("resize"));
-  EXPECT_EQ(ReadGrayImage(path, 4, 3).data, ReadGrayImage(path).data);
-  const Grid<uint8_t> half = ReadGrayImage(path, 2, 2);
+  EXPECT_EQ(ReadGrayImage(path, 4, 3, 4, 3).data, ReadGrayImage(path).data);
+  const Grid<uint8_t> half = ReadGrayImage(path, 4, 3, 2, 2);
   EXPECT_EQ(half.width, 2);
   EXPECT_EQ(half.height, 2);
+}
+
+TEST(GrayImage, AFileOfAnotherSizeThanItsCameraIsNamedNotRescaled) {
+  const std::string path = WriteRamp(NewDir("mismatch"));
+  const std::string error = ErrorOf([&] { ReadGrayImage(path, 8, 6, 8, 6, "Re-run it."); });
+  EXPECT_NE(error.find(path + " is 4x3 but its camera in sparse/ is 8x6"), std::string::npos)
+      << error;
+  EXPECT_NE(error.find("Re-run it."), std::string::npos) << error;
 }
 
 TEST(GrayImage, MissingAndCorruptFilesAreNamedWithTheHint) {

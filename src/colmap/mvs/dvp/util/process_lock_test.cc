@@ -1,0 +1,69 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
+#include "colmap/mvs/dvp/util/process_lock.h"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <memory>
+
+#include <gtest/gtest.h>
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string LockPath(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "dvp_process_lock_test";
+  fs::create_directories(dir);
+  fs::remove(dir / name);
+  return (dir / name).string();
+}
+
+TEST(ProcessLock, ASecondHolderIsRefusedByNameUntilTheFirstLetsGo) {
+  const std::string path = LockPath("one.lock");
+  auto first = std::make_unique<ProcessLock>(path, "dvp_test");
+  try {
+    ProcessLock second(path, "dvp_test");
+    ADD_FAILURE() << "two holders";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("Another dvp_test (pid " + std::to_string(getpid()) + ")"),
+              std::string::npos) << what;
+    EXPECT_NE(what.find(path), std::string::npos) << what;
+  }
+  first.reset();
+  ProcessLock third(path, "dvp_test");  // released: no throw
+}
+
+// kill -9 leaves the lock file, but not the lock.
+TEST(ProcessLock, AKilledHoldersLockIsFree) {
+  const std::string path = LockPath("killed.lock");
+  int ready[2];
+  ASSERT_EQ(pipe(ready), 0);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ProcessLock lock(path, "dvp_test");
+    const char c = 'x';
+    if (write(ready[1], &c, 1) != 1) _exit(1);
+    pause();
+    _exit(0);
+  }
+  char c = 0;
+  ASSERT_EQ(read(ready[0], &c, 1), 1);
+  EXPECT_THROW(ProcessLock(path, "dvp_test"), std::invalid_argument);
+  kill(child, SIGKILL);
+  waitpid(child, nullptr, 0);
+  EXPECT_TRUE(fs::exists(path));
+  ProcessLock after(path, "dvp_test");
+}
+
+}  // namespace
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap

@@ -1,0 +1,94 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
+#include "colmap/mvs/dvp/util/sparse_model.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Three images of one camera seeing two points, written as text and binary.
+fs::path WriteModel(const std::string& name, bool text) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("dvp_sparse_model_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  Reconstruction rec;
+  rec.AddCamera(Camera::CreateFromModelName(1, "PINHOLE", 50, 64, 48));
+  for (int i = 1; i <= 3; ++i) {
+    colmap::Image image;
+    image.SetImageId(i);
+    image.SetCameraId(1);
+    image.SetName("view" + std::to_string(i) + ".png");
+    rec.AddImage(image);
+    rec.RegisterImage(i);
+    rec.Image(i).SetPoints2D({Eigen::Vector2d(10, 10), Eigen::Vector2d(20, 20)});
+  }
+  for (int k = 0; k < 2; ++k) {
+    Track track;
+    for (int i = 1; i <= 3; ++i) track.AddElement(i, k);
+    rec.AddPoint3D(Eigen::Vector3d(0, 0, 2 + k), track);
+  }
+  if (text) {
+    rec.WriteText(dir.string());
+  } else {
+    rec.WriteBinary(dir.string());
+  }
+  return dir;
+}
+
+std::string ErrorOf(const fs::path& dir) {
+  try {
+    ReadSparseModel(dir.string());
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SparseModel, ReadsTextAndBinaryModels) {
+  for (const bool text : {true, false}) {
+    const Reconstruction rec = ReadSparseModel(WriteModel("good", text).string());
+    EXPECT_EQ(rec.NumImages(), 3u);
+    EXPECT_EQ(rec.NumPoints3D(), 2u);
+  }
+}
+
+TEST(SparseModel, ATruncatedImagesFileIsNamed) {
+  const fs::path dir = WriteModel("truncated", true);
+  std::ifstream in(dir / "images.txt");
+  std::string kept, line;
+  for (int n = 0; std::getline(in, line) && n < 6; ++n) kept += line + "\n";  // header + 1 image
+  in.close();
+  std::ofstream(dir / "images.txt", std::ios::trunc) << kept;
+  const std::string error = ErrorOf(dir);
+  EXPECT_NE(error.find((dir / "images.txt").string() + " says it holds 3 images but 1 were read"),
+            std::string::npos) << error;
+}
+
+TEST(SparseModel, AnEmptyPointsFileIsNamed) {
+  const fs::path dir = WriteModel("empty_points", true);
+  std::ofstream(dir / "points3D.txt", std::ios::trunc).close();
+  const std::string error = ErrorOf(dir);
+  EXPECT_NE(error.find((dir / "points3D.txt").string() + " lacks"), std::string::npos) << error;
+}
+
+TEST(SparseModel, AMissingFileAndGarbageAreNamed) {
+  const fs::path dir = WriteModel("missing", true);
+  fs::remove(dir / "cameras.txt");
+  EXPECT_NE(ErrorOf(dir).find("No sparse model in " + dir.string()), std::string::npos);
+  const fs::path garbage = WriteModel("garbage", true);
+  std::ofstream(garbage / "cameras.txt", std::ios::trunc) << "1 PINHOLE x y\n";
+  EXPECT_NE(ErrorOf(garbage).find("Cannot read " + (garbage / "cameras.txt").string()),
+            std::string::npos) << ErrorOf(garbage);
+}
+
+}  // namespace
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap
