@@ -65,12 +65,13 @@ run_tests() {
   log "running the tests"
   local status=0
   ctest --test-dir "$build_dir" --output-on-failure --timeout 1800 -j"$jobs" "$@" || status=$?
-  # What ctest keeps in its log only: why tests were skipped, and the
-  # end-to-end scores.
+  # What ctest keeps in its log only: why tests (and fault catalogue cases)
+  # were skipped, and the end-to-end scores.
   local last="$build_dir/Testing/Temporary/LastTest.log"
   if [ -f "$last" ]; then
     grep -h -B1 '^\[  SKIPPED \] [A-Za-z]' "$last" | grep -v -e '^--$' -e 'SKIPPED' |
       sort -u | sed 's/^/[dvp] skipped because: /' >&2 || true
+    grep -h '^SKIP [a-z_0-9]*: ' "$last" | sed 's/^SKIP /[dvp] fault catalogue case skipped: /' >&2 || true
     grep -h -e '^F1 at 2 cm' -e '^textureless completeness at 2 cm' "$last" |
       sed 's/^/[dvp] tiny scene, CPU backend: /' >&2 || true
   fi

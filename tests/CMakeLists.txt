@@ -15,3 +15,13 @@ add_test(NAME dvp_pipeline_tiny_cpu
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/dvp_pipeline_test.py"
           "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/dvp_pipeline_tiny_cpu")
 set_tests_properties(dvp_pipeline_tiny_cpu PROPERTIES TIMEOUT 1800 RUN_SERIAL TRUE)
+
+
+# The fault catalogue of the reliability issue: disk full, read-only
+# outputs, damaged outputs on resume, kill -9 and resume (byte for byte),
+# inconsistent inputs, bad options, concurrent processes; 64x48, CPU
+# backend. Cases that need root (tmpfs) or setpriv say why they skip.
+add_test(NAME dvp_fault_catalogue
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/dvp_fault_catalogue_test.py"
+          "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/dvp_fault_catalogue")
+set_tests_properties(dvp_fault_catalogue PROPERTIES TIMEOUT 900)
