@@ -23,6 +23,16 @@ constexpr double kMinTriangulationAngleDeg = 1.0;
 // The most scales the automatic choice (num_scales -1) takes.
 constexpr int kMaxAutoScales = 8;
 
+// A run's manifest: its fingerprint, then a line per problem that was
+// finished before the run began.
+std::string DoneBeforeLine(const std::string& image_name) {
+  return "done before: " + image_name + "\n";
+}
+
+bool ListedDoneBefore(const std::string& manifest, const std::string& image_name) {
+  return manifest.find("\n" + DoneBeforeLine(image_name)) != std::string::npos;
+}
+
 double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -220,7 +230,6 @@ std::string DvpPatchMatchController::Fingerprint() const {
 // fingerprint) and they are intact; otherwise starts over and records this
 // run. Problems finished before the run began are listed in its manifest.
 void DvpPatchMatchController::PlanResume() {
-  constexpr char kDoneBefore[] = "done before: ";
   const std::string fingerprint = Fingerprint();
   const std::string manifest = checkpoints_->ReadManifest();
   first_pass_ = 0;
@@ -229,7 +238,7 @@ void DvpPatchMatchController::PlanResume() {
     bool intact = true;
     for (size_t i = 0; i < problems_.size(); ++i) {
       const std::string name = workspace_->ImageName(problems_[i].ref_image_idx);
-      done_before_[i] = manifest.find(std::string("\n") + kDoneBefore + name + "\n") != std::string::npos;
+      done_before_[i] = ListedDoneBefore(manifest, name);
       intact = intact && (!done_before_[i] || finished_[i]);
     }
     first_pass_ = LastCompletePass() + 1;
@@ -249,10 +258,7 @@ void DvpPatchMatchController::PlanResume() {
     // What that run finished is of its options: only what it found done stays.
     for (size_t i = 0; i < problems_.size(); ++i) {
       const std::string name = workspace_->ImageName(problems_[i].ref_image_idx);
-      if (!finished_[i] ||
-          manifest.find(std::string("\n") + kDoneBefore + name + "\n") != std::string::npos) {
-        continue;
-      }
+      if (!finished_[i] || ListedDoneBefore(manifest, name)) continue;
       LOG(WARNING) << "The maps of " << name
                    << " are from that interrupted run; recomputing them.";
       finished_[i] = false;
@@ -264,7 +270,7 @@ void DvpPatchMatchController::PlanResume() {
   checkpoints_->RemoveAll();
   std::string record = fingerprint;
   for (size_t i = 0; i < problems_.size(); ++i) {
-    if (done_before_[i]) record += kDoneBefore + workspace_->ImageName(problems_[i].ref_image_idx) + "\n";
+    if (done_before_[i]) record += DoneBeforeLine(workspace_->ImageName(problems_[i].ref_image_idx));
   }
   checkpoints_->WriteManifest(record);
   ReadDoneDepths();

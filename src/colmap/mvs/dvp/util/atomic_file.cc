@@ -114,7 +114,9 @@ int RemoveStaleTemporaries(const std::string& dir) {
     if (pid != ::getpid() && !ProcessRuns(pid)) stale.push_back(it->path());
   }
   for (const fs::path& path : stale) {
-    if (fs::remove(path, error)) LOG(INFO) << "Removed " << path.string() << ", left by a killed run.";
+    if (fs::remove(path, error)) {
+      LOG(INFO) << "Removed " << path.string() << ", left by a killed run.";
+    }
   }
   return static_cast<int>(stale.size());
 }
