@@ -141,12 +141,7 @@ void AddDvpSectionsToProjectFile(const std::string& project_path,
                   [](auto&& visit) { VisitDvpPriorOptionFields(visit); }) +
       SectionText(kDvpPatchMatchSection, options.patch_match,
                   [](auto&& visit) { VisitDvpPatchMatchOptionFields(visit); });
-  mvs::dvp::WriteAtomically(project_path, [&](const std::string& tmp) {
-    std::ofstream out(tmp);
-    out << text;
-    out.flush();
-    return static_cast<bool>(out);
-  });
+  mvs::dvp::WriteFileAtomically(project_path, text);
 }
 
 }  // namespace colmap

@@ -109,7 +109,9 @@ TEST(DvpOptions, ProjectFileRoundTrip) {
   EXPECT_EQ(read.patch_match.max_image_size, 1000);
   EXPECT_FLOAT_EQ(read.patch_match.kernel.lambda, 0.125f);
   EXPECT_EQ(read.patch_match.gpu_index, "0,1");
-  EXPECT_FALSE(fs::exists(project + ".tmp"));
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    EXPECT_NE(entry.path().extension(), ".tmp") << entry.path();
+  }
 
   DvpDenseOptions priors_read;
   OptionManager priors_manager;
