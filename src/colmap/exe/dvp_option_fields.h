@@ -25,7 +25,8 @@ void VisitDvpPatchMatchOptionFields(Visitor&& visit) {
         "Comma-separated GPU indices, one worker each; -1: all GPUs");
   visit("backend", DVP_FIELD(backend), "{auto, cuda, cpu}");
   visit("num_threads", DVP_FIELD(num_threads), "CPU backend threads; -1: all");
-  visit("cache_size", DVP_FIELD(cache_size), "GB; not used yet");
+  visit("cache_size", DVP_FIELD(cache_size),
+        "GB of host memory for image pyramids, prior maps and source depths");
   visit("depth_min", DVP_FIELD(kernel.depth_min), "<= 0: from the sparse points");
   visit("depth_max", DVP_FIELD(kernel.depth_max), "<= 0: from the sparse points");
   visit("num_scales", DVP_FIELD(num_scales), "-1: automatic");

@@ -7,6 +7,7 @@ add_library(colmap_dvp_stereo STATIC
   image_pyramid.h image_pyramid.cc
   views.h views.cc
   work_queue.h
+  bounded_cache.h
   workers.h workers.cc
   pass_checkpoint.h pass_checkpoint.cc
   patch_match_controller.h patch_match_controller.cc)
@@ -18,7 +19,7 @@ target_link_libraries(colmap_dvp_stereo PUBLIC
 
 if(DVP_TESTS_ENABLED)
   dvp_add_test(dvp_stereo_work_queue_test
-    SRCS work_queue_test.cc
+    SRCS work_queue_test.cc bounded_cache_test.cc
     LINK_LIBS colmap_dvp_stereo)
   dvp_add_test(dvp_patch_match_options_test
     SRCS patch_match_options_test.cc

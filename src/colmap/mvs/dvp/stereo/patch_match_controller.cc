@@ -22,6 +22,15 @@ namespace {
 constexpr double kMinTriangulationAngleDeg = 1.0;
 // The most scales the automatic choice (num_scales -1) takes.
 constexpr int kMaxAutoScales = 8;
+// cache_size is shared by image pyramids with the prior's maps and, the
+// rest, source depths (a quarter of a pyramid's bytes per image and scale).
+constexpr double kViewCacheShare = 0.75;
+
+size_t ViewBytes(const ViewInfo& view) {
+  size_t floats = view.labels.data.size() + view.prior_depth.data.size();
+  for (const ImageScale& scale : view.scales) floats += scale.gray.data.size();
+  return floats * sizeof(float);
+}
 
 // A run's manifest: its fingerprint, then a line per problem that was
 // finished before the run began.
@@ -43,12 +52,14 @@ MapType DvpPatchMatchController::MapTypeOf(const Pass& pass) {
   return pass.geometric ? MapType::kGeometric : MapType::kPhotometric;
 }
 
-// The depths of a problem's planes, the source depths of the next pass.
-void DvpPatchMatchController::SetDepthImage(const HostImage& gray, ProblemState* st) {
-  st->depth_image.width = gray.width;
-  st->depth_image.height = gray.height;
-  st->depth_image.data.resize(st->planes.size());
-  for (size_t k = 0; k < st->planes.size(); ++k) st->depth_image.data[k] = st->planes[k].depth;
+HostImage DvpPatchMatchController::DepthImage(const std::vector<Plane>& planes, int width,
+                                              int height) {
+  HostImage depth;
+  depth.width = width;
+  depth.height = height;
+  depth.data.resize(planes.size());
+  for (size_t k = 0; k < planes.size(); ++k) depth.data[k] = planes[k].depth;
+  return depth;
 }
 
 DvpPatchMatchController::DvpPatchMatchController(const DvpPatchMatchOptions& options,
@@ -92,6 +103,7 @@ DvpRunSummary DvpPatchMatchController::Run() {
   RunSchedule();
   VerifyOutputs();
   checkpoints_->RemoveAll();
+  summary_.num_image_loads = view_pixels_->NumLoads();
   summary_.seconds = SecondsSince(start);
   LOG(INFO) << StringPrintf("dvp_patch_match_stereo finished %d problems in %.1f s",
                             summary_.num_problems - summary_.num_skipped, summary_.seconds);
@@ -243,11 +255,10 @@ void DvpPatchMatchController::PlanResume() {
     }
     first_pass_ = LastCompletePass() + 1;
     intact = intact && MapsOfPassesBeforeExist(first_pass_);
-    if (intact && (first_pass_ == 0 || LoadStatesOf(first_pass_ - 1))) {
+    if (intact && (first_pass_ == 0 || StatesOfPassAreIntact(first_pass_ - 1))) {
       summary_.resumed_from_pass = first_pass_;
       LOG(INFO) << "Resuming an interrupted run at pass " << first_pass_ << " of "
                 << schedule_.size() << " from the states in " << checkpoints_->Dir() << ".";
-      ReadDoneDepths();
       return;
     }
     LOG(WARNING) << "The pass states in " << checkpoints_->Dir()
@@ -273,7 +284,6 @@ void DvpPatchMatchController::PlanResume() {
     if (done_before_[i]) record += DoneBeforeLine(workspace_->ImageName(problems_[i].ref_image_idx));
   }
   checkpoints_->WriteManifest(record);
-  ReadDoneDepths();
 }
 
 // The last pass that every problem of the run finished, or -1.
@@ -307,66 +317,92 @@ bool DvpPatchMatchController::MapsOfPassesBeforeExist(int first_pass) const {
   return true;
 }
 
-// Every run problem's planes after `pass`, as that pass left them.
-bool DvpPatchMatchController::LoadStatesOf(int pass) {
+// Whether every run problem's planes after `pass` load, as that pass left them.
+bool DvpPatchMatchController::StatesOfPassAreIntact(int pass) const {
+  std::vector<Plane> planes;
   for (size_t i = 0; i < problems_.size(); ++i) {
-    if (!done_before_[i] && !LoadState(i, schedule_[pass])) return false;
+    if (!done_before_[i] && !LoadState(i, schedule_[pass], &planes)) return false;
   }
   return true;
 }
 
-bool DvpPatchMatchController::LoadState(size_t problem_idx, const Pass& pass) {
+bool DvpPatchMatchController::LoadState(size_t problem_idx, const Pass& pass,
+                                        std::vector<Plane>* planes) const {
   const ViewInfo& ref = views_[problems_[problem_idx].ref_image_idx];
-  const HostImage& gray = ref.scales[pass.scale].gray;
-  ProblemState& st = states_[problem_idx];
-  if (!checkpoints_->Load(ref.name, pass.index, gray.width, gray.height, &st.planes)) {
-    return false;
-  }
-  SetDepthImage(gray, &st);
-  return true;
+  const HostImage& size = ref.scales[pass.scale].gray;
+  return checkpoints_->Load(ref.name, pass.index, size.width, size.height, planes);
 }
 
+// The problem's planes after the pass before `pass`, which it ran.
+std::vector<Plane> DvpPatchMatchController::PlanesBefore(size_t problem_idx,
+                                                         const Pass& pass) const {
+  std::vector<Plane> planes;
+  const Pass& before = schedule_.at(pass.index - 1);
+  if (!LoadState(problem_idx, before, &planes)) {
+    throw std::runtime_error(
+        "The state " +
+        checkpoints_->StatePath(views_[problems_[problem_idx].ref_image_idx].name, before.index) +
+        " of the previous pass is missing or damaged (was it removed during the run?); rerun "
+        "to start over.");
+  }
+  return planes;
+}
+
+// What each image keeps in memory for the whole run is its geometry; its
+// pixels and source depths come through caches of cache_size GB.
 void DvpPatchMatchController::ReadViews() {
   const size_t num_images = workspace_->GetModel().images.size();
-  std::vector<bool> is_ref(num_images, false);
-  for (const auto& p : problems_) is_ref[p.ref_image_idx] = true;
-  const bool read_labels = options_.NeedsLabels() && workspace_->HasPriors();
-  views_.assign(num_images, ViewInfo());
-  for (int idx : involved_) {
-    ViewInfo& v = views_[idx];
-    v = ReadView(*workspace_, idx, num_scales_);
-    if (is_ref[idx] && read_labels) v.labels = workspace_->ReadLabels(idx);
-    if (is_ref[idx] && options_.NeedsPriorDepth()) {
-      v.prior_depth = workspace_->ReadPriorDepth(idx);
-    }
+  problem_of_image_.assign(num_images, -1);
+  for (size_t i = 0; i < problems_.size(); ++i) {
+    problem_of_image_[problems_[i].ref_image_idx] = static_cast<int>(i);
   }
-  states_.assign(problems_.size(), ProblemState());
-  done_depth_at_scale_.assign(num_images, HostImage());
+  views_.assign(num_images, ViewInfo());
+  for (int idx : involved_) views_[idx] = ReadViewGeometry(*workspace_, idx, num_scales_);
+  const double bytes = options_.cache_size * 1024.0 * 1024.0 * 1024.0;
+  view_pixels_ = std::make_unique<BoundedCache<int, ViewInfo>>(
+      static_cast<size_t>(kViewCacheShare * bytes),
+      [this](const int& idx) { return LoadViewPixels(idx); }, &ViewBytes);
+  source_depths_ = std::make_unique<BoundedCache<DepthKey, HostImage>>(
+      static_cast<size_t>((1.0 - kViewCacheShare) * bytes),
+      [this](const DepthKey& key) { return LoadSourceDepth(key); },
+      [](const HostImage& depth) { return depth.data.size() * sizeof(float); });
 }
 
-void DvpPatchMatchController::ReadDoneDepths() {
-  for (size_t i = 0; i < problems_.size(); ++i) {
-    if (!done_before_[i]) continue;
-    const int r = problems_[i].ref_image_idx;
-    views_[r].done_depth = workspace_->ReadDepthMap(r, output_type_);
+// An image's pyramid, and the prior's maps when it is a reference and the
+// options use them.
+ViewInfo DvpPatchMatchController::LoadViewPixels(int image_idx) const {
+  ViewInfo v = ReadView(*workspace_, image_idx, num_scales_);
+  if (problem_of_image_[image_idx] < 0) return v;
+  if (options_.NeedsLabels() && workspace_->HasPriors()) v.labels = workspace_->ReadLabels(image_idx);
+  if (options_.NeedsPriorDepth()) v.prior_depth = workspace_->ReadPriorDepth(image_idx);
+  return v;
+}
+
+// An image's depth as pass key.first reads it, at that pass's scale: the
+// final depth of a problem finished before the run, else the unfiltered
+// depth its problem left after the pass before; empty for images that are
+// no problem's reference and in a run's first pass.
+HostImage DvpPatchMatchController::LoadSourceDepth(const DepthKey& key) const {
+  const auto [pass_index, image_idx] = key;
+  const int problem = problem_of_image_[image_idx];
+  if (problem < 0) return HostImage();
+  const HostImage& size = views_[image_idx].scales[schedule_[pass_index].scale].gray;
+  if (done_before_[problem]) {
+    return ResampleNearest(workspace_->ReadDepthMap(image_idx, output_type_), size.width,
+                           size.height);
   }
+  if (pass_index == 0) return HostImage();
+  const HostImage& before = views_[image_idx].scales[schedule_[pass_index - 1].scale].gray;
+  const HostImage depth =
+      DepthImage(PlanesBefore(problem, schedule_[pass_index]), before.width, before.height);
+  return depth.width == size.width ? depth : ResampleNearest(depth, size.width, size.height);
 }
 
 void DvpPatchMatchController::RunSchedule() {
-  int scale = -1;
   for (const Pass& pass : schedule_) {
     if (pass.index < first_pass_) continue;
-    if (pass.scale != scale) {
-      scale = pass.scale;
-      for (size_t i = 0; i < problems_.size(); ++i) {
-        if (!done_before_[i]) continue;
-        const int r = problems_[i].ref_image_idx;
-        const ImageScale& s = views_[r].scales[scale];
-        done_depth_at_scale_[r] =
-            ResampleNearest(views_[r].done_depth, s.gray.width, s.gray.height);
-      }
-    }
     RunPass(pass);
+    source_depths_->EraseIf([&](const DepthKey& key) { return key.first <= pass.index; });
     // Every problem has finished this pass: nothing reads the one before.
     for (size_t i = 0; i < problems_.size() && pass.index > 0; ++i) {
       checkpoints_->Remove(workspace_->ImageName(problems_[i].ref_image_idx), pass.index - 1);
@@ -374,13 +410,12 @@ void DvpPatchMatchController::RunSchedule() {
   }
 }
 
+// Every problem of a pass reads the states of the pass before, never one of
+// this pass: the order of problems and workers cannot change results.
 void DvpPatchMatchController::RunPass(const Pass& pass) {
-  // Snapshot source depths so every problem of this pass sees the previous
-  // pass (the order of problems and workers then cannot change results).
-  const std::vector<HostImage> source_depths = SnapshotSourceDepths(pass.scale);
   RunOnWorkers(problems_.size(), backends_.size(), [&](size_t worker, size_t i) {
     if (done_before_[i] || ResumeProblem(i, pass)) return;
-    ProcessProblem(worker, i, pass, source_depths);
+    ProcessProblem(worker, i, pass);
   });
 }
 
@@ -390,7 +425,8 @@ bool DvpPatchMatchController::ResumeProblem(size_t problem_idx, const Pass& pass
   if (summary_.resumed_from_pass != pass.index) return false;
   const int r = problems_[problem_idx].ref_image_idx;
   if (pass.write_maps && !workspace_->CheckMaps(r, MapTypeOf(pass)).empty()) return false;
-  if (!LoadState(problem_idx, pass)) return false;
+  std::vector<Plane> planes;
+  if (!LoadState(problem_idx, pass, &planes)) return false;
   std::lock_guard<std::mutex> lock(log_mutex_);
   LOG(INFO) << StringPrintf("[scale %d/%d, %s] %s: finished before the interruption",
                             num_scales_ - pass.scale, num_scales_, pass.name,
@@ -414,40 +450,12 @@ void DvpPatchMatchController::VerifyOutputs() const {
   }
 }
 
-// Latest depth of an image at the current scale, for geometric terms;
-// nullptr for finished problems (done_depth_at_scale_ has theirs) and
-// images that are no problem's reference.
-const HostImage* DvpPatchMatchController::LatestDepth(int image_idx) const {
-  for (size_t i = 0; i < problems_.size(); ++i) {
-    if (problems_[i].ref_image_idx != image_idx) continue;
-    if (done_before_[i]) return nullptr;
-    return states_[i].depth_image.Empty() ? nullptr : &states_[i].depth_image;
-  }
-  return nullptr;
-}
-
-// Photometric passes of finer scales see the coarser scale's depths (for
-// visibility restoration only: the geometric term is off there).
-std::vector<HostImage> DvpPatchMatchController::SnapshotSourceDepths(int scale) const {
-  std::vector<HostImage> snapshot(workspace_->GetModel().images.size());
-  for (int idx : involved_) {
-    const HostImage* d = LatestDepth(idx);
-    const HostImage& size = views_[idx].scales[scale].gray;
-    if (d != nullptr) {
-      snapshot[idx] =
-          d->width == size.width ? *d : ResampleNearest(*d, size.width, size.height);
-    } else if (!done_depth_at_scale_[idx].Empty()) {
-      snapshot[idx] = done_depth_at_scale_[idx];
-    }
-  }
-  return snapshot;
-}
-
-void DvpPatchMatchController::ProcessProblem(size_t worker, size_t problem_idx, const Pass& pass,
-                                             const std::vector<HostImage>& source_depths) {
+void DvpPatchMatchController::ProcessProblem(size_t worker, size_t problem_idx,
+                                             const Pass& pass) {
   const auto start = std::chrono::steady_clock::now();
   const StereoProblem& problem = problems_[problem_idx];
-  const ViewInfo& ref = views_[problem.ref_image_idx];
+  const std::shared_ptr<const ViewInfo> ref_pixels = view_pixels_->Get(problem.ref_image_idx);
+  const ViewInfo& ref = *ref_pixels;
   const ImageScale& rs = ref.scales[pass.scale];
   PassProblem pp;
   pp.ref_image = &rs.gray;
@@ -457,14 +465,19 @@ void DvpPatchMatchController::ProcessProblem(size_t worker, size_t problem_idx, 
     labels = ResampleNearest(ref.labels, rs.gray.width, rs.gray.height);
     pp.labels = &labels;
   }
+  // Held until the pass is done: the cache may evict them meanwhile.
+  std::vector<std::shared_ptr<const ViewInfo>> src_pixels;
+  std::vector<std::shared_ptr<const HostImage>> src_depths;
   for (int src : problem.src_image_idxs) {
-    const ViewInfo& sv = views_[src];
+    src_pixels.push_back(view_pixels_->Get(src));
+    src_depths.push_back(source_depths_->Get({pass.index, src}));
+    const ViewInfo& sv = *src_pixels.back();
     PassSource ps;
     ps.image = &sv.scales[pass.scale].gray;
     ps.K = sv.scales[pass.scale].K;
     ps.src_from_ref = SourceFromReference(sv, ref);
     ps.ref_from_src = Inverse(ps.src_from_ref);
-    if (!source_depths[src].Empty()) ps.depth = &source_depths[src];
+    if (!src_depths.back()->Empty()) ps.depth = src_depths.back().get();
     pp.sources.push_back(ps);
   }
   pp.params = ProblemParams(problem, pass);
@@ -475,18 +488,15 @@ void DvpPatchMatchController::ProcessProblem(size_t worker, size_t problem_idx, 
         AreaPlaneOptions());
     pp.area_planes = &area_planes;
   }
-  const std::vector<Plane> init = InitialPlanes(problem_idx, pass, &pp.random_init);
+  const std::vector<Plane> init = InitialPlanes(problem_idx, pass, ref, &pp.random_init);
   pp.init_planes = &init;
-  PassResult result = backends_[worker]->RunPass(pp);
-  ProblemState& st = states_[problem_idx];
-  st.planes = std::move(result.planes);
-  SetDepthImage(rs.gray, &st);
+  const PassResult result = backends_[worker]->RunPass(pp);
   if (pass.write_maps) {
     workspace_->WriteMaps(problem.ref_image_idx, MapTypeOf(pass), rs.gray.width, rs.gray.height,
-                          result.filtered_depth, st.planes);
+                          result.filtered_depth, result.planes);
   }
   // After the maps: a saved state says that the problem finished the pass.
-  checkpoints_->Save(ref.name, pass.index, rs.gray.width, rs.gray.height, st.planes);
+  checkpoints_->Save(ref.name, pass.index, rs.gray.width, rs.gray.height, result.planes);
   LogPass(worker, problem_idx, pass, pp.params, result, SecondsSince(start));
 }
 
@@ -517,15 +527,14 @@ KernelParams DvpPatchMatchController::ProblemParams(const StereoProblem& problem
 // the coarser scale's, the coarsest from the prior's depth when asked to,
 // and otherwise from random planes (random_init, an empty vector).
 std::vector<Plane> DvpPatchMatchController::InitialPlanes(size_t problem_idx, const Pass& pass,
+                                                          const ViewInfo& ref,
                                                           bool* random_init) const {
-  const ProblemState& st = states_[problem_idx];
-  const ViewInfo& ref = views_[problems_[problem_idx].ref_image_idx];
   const ImageScale& rs = ref.scales[pass.scale];
   *random_init = false;
-  if (pass.geometric) return st.planes;
+  if (pass.geometric) return PlanesBefore(problem_idx, pass);
   if (pass.scale + 1 < num_scales_) {
     const ImageScale& coarse = ref.scales[pass.scale + 1];
-    return UpsamplePlanes(st.planes, coarse.K, coarse.gray.width, coarse.gray.height, rs.K,
+    return UpsamplePlanes(PlanesBefore(problem_idx, pass), coarse.K, coarse.gray.width, coarse.gray.height, rs.K,
                           rs.gray.width, rs.gray.height);
   }
   if (options_.init_from_prior_depth && !ref.prior_depth.Empty()) {
@@ -556,7 +565,7 @@ void DvpPatchMatchController::LogPass(size_t worker, size_t problem_idx, const P
   const ViewInfo& ref = views_[problem.ref_image_idx];
   const HostImage& gray = ref.scales[pass.scale].gray;
   std::lock_guard<std::mutex> lock(log_mutex_);
-  const double n = static_cast<double>(states_[problem_idx].planes.size());
+  const double n = static_cast<double>(result.planes.size());
   LOG(INFO) << StringPrintf(
       "[scale %d/%d, %s] %s (%dx%d, %d sources) on %s: %.2f s, %.0f%% reliable, "
       "%.0f%% deformable, %.0f%% kept",

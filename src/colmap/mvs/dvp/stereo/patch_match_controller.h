@@ -13,6 +13,11 @@
 // writes, byte for byte. Problems finished before a run began (no states:
 // an earlier run, another configuration) lend their final depth maps to
 // the others as source depths in every pass.
+//
+// Host memory: a pass reads its own planes and its sources' depths of the
+// pass before from those states on disk, and the image pyramids and prior
+// maps through caches bounded by cache_size; only the problems in flight
+// hold more. So memory does not grow with the number of images.
 #pragma once
 
 #include <memory>
@@ -21,6 +26,7 @@
 #include <vector>
 
 #include "colmap/mvs/dvp/kernel/backend.h"
+#include "colmap/mvs/dvp/stereo/bounded_cache.h"
 #include "colmap/mvs/dvp/stereo/pass_checkpoint.h"
 #include "colmap/mvs/dvp/stereo/patch_match_options.h"
 #include "colmap/mvs/dvp/stereo/problem_config.h"
@@ -37,6 +43,7 @@ struct DvpRunSummary {
   int num_skipped = 0;  // outputs existed already (resume)
   int resumed_from_pass = -1;  // the first pass this run computed, if it resumed
   int num_scales = 0;
+  int num_image_loads = 0;  // image pyramids read: more than the images when the cache is small
   std::string backend;
   double seconds = 0;
 };
@@ -60,13 +67,11 @@ class DvpPatchMatchController {
     const char* name = "";
     bool write_maps = false;  // at the finest scale, the last pass of its type
   };
-  // The latest pass of one problem at the current scale.
-  struct ProblemState {
-    std::vector<Plane> planes;
-    HostImage depth_image;  // unfiltered depth (the source depth of others)
-  };
+  // Source depths are keyed by the pass that reads them and the image.
+  using DepthKey = std::pair<int, int>;
   static MapType MapTypeOf(const Pass& pass);
-  static void SetDepthImage(const HostImage& gray, ProblemState* st);
+  // The unfiltered depths of planes, as a source depth image.
+  static HostImage DepthImage(const std::vector<Plane>& planes, int width, int height);
 
   void ReadWorkspace();
   void ReadProblems();
@@ -79,21 +84,21 @@ class DvpPatchMatchController {
   void PlanResume();
   int LastCompletePass() const;
   bool MapsOfPassesBeforeExist(int first_pass) const;
-  bool LoadStatesOf(int pass);
-  bool LoadState(size_t problem_idx, const Pass& pass);
+  bool StatesOfPassAreIntact(int pass) const;
+  bool LoadState(size_t problem_idx, const Pass& pass, std::vector<Plane>* planes) const;
+  std::vector<Plane> PlanesBefore(size_t problem_idx, const Pass& pass) const;
   void ReadViews();
-  void ReadDoneDepths();
+  ViewInfo LoadViewPixels(int image_idx) const;
+  HostImage LoadSourceDepth(const DepthKey& key) const;
   void CheckPriorsExist() const;
   void RunSchedule();
   void RunPass(const Pass& pass);
   bool ResumeProblem(size_t problem_idx, const Pass& pass);
   void VerifyOutputs() const;
-  const HostImage* LatestDepth(int image_idx) const;
-  std::vector<HostImage> SnapshotSourceDepths(int scale) const;
-  void ProcessProblem(size_t worker, size_t problem_idx, const Pass& pass,
-                      const std::vector<HostImage>& source_depths);
+  void ProcessProblem(size_t worker, size_t problem_idx, const Pass& pass);
   KernelParams ProblemParams(const StereoProblem& problem, const Pass& pass) const;
-  std::vector<Plane> InitialPlanes(size_t problem_idx, const Pass& pass, bool* random_init) const;
+  std::vector<Plane> InitialPlanes(size_t problem_idx, const Pass& pass, const ViewInfo& ref,
+                                   bool* random_init) const;
   void LogPass(size_t worker, size_t problem_idx, const Pass& pass, const KernelParams& params,
                const PassResult& result, double seconds);
 
@@ -113,10 +118,11 @@ class DvpPatchMatchController {
   int first_pass_ = 0;  // the first pass to run (> 0 when resuming)
   std::vector<std::pair<float, float>> depth_ranges_;
   std::vector<int> involved_;  // every reference and source image, sorted
+  std::vector<int> problem_of_image_;  // image -> its problem, -1: none
+  // Names, poses, sizes and intrinsics per scale; no pixels (view_pixels_).
   std::vector<ViewInfo> views_;
-  std::vector<ProblemState> states_;
-  // Final depths of finished problems at the current scale.
-  std::vector<HostImage> done_depth_at_scale_;
+  std::unique_ptr<BoundedCache<int, ViewInfo>> view_pixels_;
+  std::unique_ptr<BoundedCache<DepthKey, HostImage>> source_depths_;
   std::vector<std::unique_ptr<Backend>> backends_;
   int num_scales_ = 0;
   DvpRunSummary summary_;

@@ -438,6 +438,25 @@ TEST_F(DvpPatchMatchTest, ARunKilledAtAnyPassResumesToTheMapsOfAnUninterruptedOn
   }
 }
 
+// A cache far smaller than one image (every read evicts the one before)
+// gives the maps of an unbounded run, byte for byte, at one scale and two.
+TEST_F(DvpPatchMatchTest, ATinyCacheGivesTheMapsOfALargeOne) {
+  options_.kernel.num_iterations = 1;
+  for (const int num_scales : {1, 2}) {
+    options_.num_scales = num_scales;
+    options_.overwrite = true;
+    options_.cache_size = 32;
+    const DvpRunSummary large = RunDvpPatchMatch(options_, root_.string());
+    const std::vector<std::string> large_maps = ReadAllMaps();
+    options_.cache_size = 1e-9;
+    const DvpRunSummary tiny = RunDvpPatchMatch(options_, root_.string());
+    EXPECT_TRUE(ReadAllMaps() == large_maps) << num_scales << " scales";
+    // Each image once with room for all; again and again without.
+    EXPECT_EQ(large.num_image_loads, 3);
+    EXPECT_GT(tiny.num_image_loads, 3 * large.num_image_loads);
+  }
+}
+
 // Pass states of a run with other options are not used, nor the maps that
 // run finished before it was killed.
 TEST_F(DvpPatchMatchTest, AResumeWithOtherOptionsStartsOver) {

@@ -68,6 +68,9 @@ void CheckKernelParams(const KernelParams& k) {
 }  // namespace
 
 void DvpPatchMatchOptions::Check() const {
+  if (!(cache_size > 0)) {
+    throw std::invalid_argument("--DvpPatchMatchStereo.cache_size must be positive (GB).");
+  }
   if (max_image_size == 0 || max_image_size < -1) {
     throw std::invalid_argument("--DvpPatchMatchStereo.max_image_size must be -1 or positive.");
   }

@@ -24,8 +24,8 @@ struct DvpPatchMatchOptions {
   std::string gpu_index = "-1";
   std::string backend = "auto";   // auto (CUDA if present, else CPU) | cuda | cpu
   int num_threads = -1;           // CPU backend threads; -1: all cores
-  // GB of images kept in memory, as in PatchMatchStereo. Not used yet: a run
-  // keeps all its images in memory; bounding that is the scale issue's work.
+  // GB of host memory for image pyramids, prior maps and source depths, as
+  // in PatchMatchStereo; the problems in flight hold what they read beyond it.
   double cache_size = 32.0;
 
   // Schedule: coarse to fine; each scale runs one photometric pass, then

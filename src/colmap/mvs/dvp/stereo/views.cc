@@ -3,6 +3,10 @@
 
 #include "colmap/mvs/dvp/stereo/image_pyramid.h"
 
+#include <algorithm>
+
+#include "colmap/util/logging.h"
+
 namespace colmap {
 namespace mvs {
 namespace dvp {
@@ -37,21 +41,32 @@ Rigid Inverse(const Rigid& a) {
   return r;
 }
 
-ViewInfo ReadView(const DvpWorkspace& workspace, int image_idx, int num_scales) {
+ViewInfo ReadViewGeometry(const DvpWorkspace& workspace, int image_idx, int num_scales) {
   const Image& image = workspace.GetModel().images.at(image_idx);
   ViewInfo v;
   v.name = workspace.ImageName(image_idx);
   v.world_to_cam = RigidFromColmap(image.GetR(), image.GetT());
   const int w = static_cast<int>(image.GetWidth()), h = static_cast<int>(image.GetHeight());
-  ImageScale s0;
-  s0.gray = workspace.ReadImage(image_idx);
-  s0.K = Intrinsics{image.GetK()[0], image.GetK()[4], image.GetK()[2], image.GetK()[5]};
-  v.scales.push_back(std::move(s0));
-  for (int s = 1; s < num_scales; ++s) {
-    ImageScale next;
-    next.gray = Downsample2x(v.scales.back().gray);
-    next.K = ScaleIntrinsics(v.scales[0].K, w, h, next.gray.width, next.gray.height);
-    v.scales.push_back(std::move(next));
+  const Intrinsics K{image.GetK()[0], image.GetK()[4], image.GetK()[2], image.GetK()[5]};
+  for (int s = 0; s < num_scales; ++s) {
+    ImageScale scale;
+    // Downsample2x's sizes: odd last rows and columns are dropped.
+    scale.gray.width = s == 0 ? w : std::max(1, v.scales.back().gray.width / 2);
+    scale.gray.height = s == 0 ? h : std::max(1, v.scales.back().gray.height / 2);
+    scale.K = s == 0 ? K : ScaleIntrinsics(K, w, h, scale.gray.width, scale.gray.height);
+    v.scales.push_back(std::move(scale));
+  }
+  return v;
+}
+
+ViewInfo ReadView(const DvpWorkspace& workspace, int image_idx, int num_scales) {
+  ViewInfo v = ReadViewGeometry(workspace, image_idx, num_scales);
+  const int width = v.scales[0].gray.width, height = v.scales[0].gray.height;
+  v.scales[0].gray = workspace.ReadImage(image_idx);
+  THROW_CHECK(v.scales[0].gray.width == width && v.scales[0].gray.height == height)
+      << v.name << " was read at another size than its camera's";
+  for (size_t s = 1; s < v.scales.size(); ++s) {
+    v.scales[s].gray = Downsample2x(v.scales[s - 1].gray);
   }
   return v;
 }

@@ -24,7 +24,6 @@ struct ViewInfo {
   std::vector<ImageScale> scales;  // index 0 = finest
   HostImage labels;                // at the finest working size; empty: none
   HostImage prior_depth;           // aligned metric depth of the prior; empty: none
-  HostImage done_depth;            // final depth of a finished problem (resume)
   Rigid world_to_cam;
 };
 
@@ -32,6 +31,9 @@ struct ViewInfo {
 // half the size of the one before (no prior maps: the controller decides
 // which images need them).
 ViewInfo ReadView(const DvpWorkspace& workspace, int image_idx, int num_scales);
+// The same without pixels (the images' sizes are set, their data empty),
+// from the model alone: what every image of a run keeps in memory.
+ViewInfo ReadViewGeometry(const DvpWorkspace& workspace, int image_idx, int num_scales);
 
 // The source's pose relative to the reference, for a PassSource.
 Rigid SourceFromReference(const ViewInfo& src, const ViewInfo& ref);
