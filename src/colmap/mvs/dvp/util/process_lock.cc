@@ -26,13 +26,20 @@ std::string ReadOwner(int fd) {
 
 }  // namespace
 
-ProcessLock::ProcessLock(const std::string& path, const std::string& command) {
+ProcessLock::ProcessLock(const std::string& path, const std::string& command, LockMode mode) {
   std::error_code error;
   std::filesystem::create_directories(std::filesystem::path(path).parent_path(), error);
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   THROW_CHECK(fd_ >= 0) << "Cannot open the lock file " << path << " of " << command << ": "
                         << std::strerror(errno) << ". Check that the workspace is writable.";
-  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+  const int operation = mode == LockMode::kShared  ? LOCK_SH | LOCK_NB
+                        : mode == LockMode::kWait ? LOCK_EX
+                                                  : LOCK_EX | LOCK_NB;
+  int result;
+  do {
+    result = ::flock(fd_, operation);
+  } while (result != 0 && errno == EINTR);
+  if (result != 0) {
     const int flock_error = errno;
     const std::string owner = ReadOwner(fd_);
     ::close(fd_);

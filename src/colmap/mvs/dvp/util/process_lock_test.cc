@@ -40,6 +40,20 @@ TEST(ProcessLock, ASecondHolderIsRefusedByNameUntilTheFirstLetsGo) {
   ProcessLock third(path, "dvp_test");  // released: no throw
 }
 
+// The shards of one run share the workspace's lock; a plain run is refused
+// while any of them holds it, and they are refused while a plain run does.
+TEST(ProcessLock, SharedHoldersCoexistAndExcludeAnExclusiveOne) {
+  const std::string path = LockPath("shared.lock");
+  auto a = std::make_unique<ProcessLock>(path, "dvp_test", LockMode::kShared);
+  auto b = std::make_unique<ProcessLock>(path, "dvp_test", LockMode::kShared);
+  EXPECT_THROW(ProcessLock(path, "dvp_test"), std::invalid_argument);
+  a.reset();
+  EXPECT_THROW(ProcessLock(path, "dvp_test"), std::invalid_argument);
+  b.reset();
+  auto plain = std::make_unique<ProcessLock>(path, "dvp_test");
+  EXPECT_THROW(ProcessLock(path, "dvp_test", LockMode::kShared), std::invalid_argument);
+}
+
 // kill -9 leaves the lock file, but not the lock.
 TEST(ProcessLock, AKilledHoldersLockIsFree) {
   const std::string path = LockPath("killed.lock");
