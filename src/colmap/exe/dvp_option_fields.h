@@ -91,6 +91,13 @@ void VisitDvpPatchMatchOptionFields(Visitor&& visit) {
         "The paper's configuration: our components beyond it off");
   visit("overwrite", DVP_FIELD(overwrite),
         "Recompute problems whose outputs exist (default: skip them)");
+  visit("pass", DVP_FIELD(pass),
+        "Run this pass of the schedule only (list_passes shows them); -1: all passes");
+  visit("shard", DVP_FIELD(shard),
+        "With pass: only shard i/n of its problems (0 <= i < n); empty: all");
+  visit("image_names", DVP_FIELD(image_names),
+        "With pass: only these reference images (comma-separated), instead of a shard");
+  visit("list_passes", DVP_FIELD(list_passes), "Print the schedule's passes and exit");
 }
 
 // Calls visit(name, accessor, help) for each --DvpPriors.<name>: the paper's
@@ -131,6 +138,9 @@ void VisitDvpPriorOptionFields(Visitor&& visit) {
   visit("num_threads", DVP_FIELD(num_threads), "-1: all cores");
   visit("overwrite", DVP_FIELD(overwrite), "0: skip images whose outputs exist (resume)");
   visit("write_previews", DVP_FIELD(write_previews), "");
+  visit("shard", DVP_FIELD(shard), "Only shard i/n of the images, sorted by name; empty: all");
+  visit("image_names", DVP_FIELD(image_names),
+        "Only these images (comma-separated), instead of a shard");
 }
 
 #undef DVP_FIELD

@@ -18,8 +18,10 @@
 #include <filesystem>
 #include <iomanip>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <sstream>
+#include <stdexcept>
 
 namespace colmap {
 namespace mvs {
@@ -321,19 +323,46 @@ std::string DescribePrior(const ImagePriorInput& input, const ImagePrior& prior)
   return line.str();
 }
 
+// The images of `selection`, by name; a listed name the model lacks is an error.
+std::vector<image_t> SelectImages(const Reconstruction& reconstruction,
+                                  const ShardSelection& selection) {
+  const std::vector<image_t> all = ImagesByName(reconstruction);
+  std::vector<std::string> names;
+  std::vector<image_t> selected;
+  for (size_t k = 0; k < all.size(); ++k) {
+    names.push_back(reconstruction.Image(all[k]).Name());
+    if (selection.Selects(k, names.back())) selected.push_back(all[k]);
+  }
+  const std::vector<std::string> unknown = selection.UnknownNames(names);
+  if (!unknown.empty()) {
+    throw std::invalid_argument("--DvpPriors.image_names: the sparse model has no image " +
+                                unknown.front() + ".");
+  }
+  return selected;
+}
+
 }  // namespace
 
 PriorExtractionSummary DvpPriorExtractor::Run() {
   THROW_CHECK(options_.Check()) << "Invalid DvpPriors options.";
   const Workspace workspace = OpenWorkspace(options_, workspace_path_);
-  const ProcessLock lock(
-      (fs::path(workspace_path_) / "stereo" / ".dvp_prior_extractor.lock").string(),
-      "dvp_prior_extractor");
+  const ShardSelection selection = options_.Selection();
+  const std::string lock_prefix =
+      (fs::path(workspace_path_) / "stereo" / ".dvp_prior_extractor").string();
+  // A shard shares the workspace's lock with the other shards; it leaves the
+  // temporaries alone, since their writers may run on other hosts.
+  const ProcessLock lock(lock_prefix + ".lock", "dvp_prior_extractor",
+                         selection.All() ? LockMode::kExclusive : LockMode::kShared);
+  std::unique_ptr<ProcessLock> shard_lock;
+  if (!selection.All()) {
+    shard_lock = std::make_unique<ProcessLock>(selection.LockFileName(lock_prefix),
+                                               "dvp_prior_extractor of " + selection.Describe());
+  }
   CheckWritableDir(workspace.priors_dir);
-  RemoveStaleTemporaries(workspace.priors_dir);
+  if (selection.All()) RemoveStaleTemporaries(workspace.priors_dir);
   const Reconstruction reconstruction =
       ReadSparseModel((fs::path(workspace_path_) / "sparse").string());
-  const std::vector<image_t> image_ids = ImagesByName(reconstruction);
+  const std::vector<image_t> image_ids = SelectImages(reconstruction, selection);
 
   PriorExtractionSummary summary;
   summary.num_images = static_cast<int>(image_ids.size());

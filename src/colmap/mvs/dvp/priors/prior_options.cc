@@ -1,6 +1,8 @@
 // Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 #include "colmap/mvs/dvp/priors/prior_options.h"
 
+#include <stdexcept>
+
 #include "colmap/util/logging.h"
 
 namespace colmap {
@@ -38,7 +40,17 @@ bool DvpPriorOptions::Check() const {
   CHECK_OPTION_GT(alignment_inlier_threshold, 0.0);
   CHECK_OPTION_NE(num_threads, 0);
   CHECK_OPTION_GE(num_threads, -1);
+  try {
+    Selection();
+  } catch (const std::invalid_argument& error) {
+    LOG(ERROR) << error.what();
+    return false;
+  }
   return true;
+}
+
+ShardSelection DvpPriorOptions::Selection() const {
+  return ShardSelection::Parse(shard, image_names, "--DvpPriors.");
 }
 
 }  // namespace dvp

@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include "colmap/mvs/dvp/util/shard_selection.h"
+
 namespace colmap {
 namespace mvs {
 namespace dvp {
@@ -76,6 +78,10 @@ struct DvpPriorOptions {
   int num_threads = -1;
   bool overwrite = false;
   bool write_previews = false;
+  // Cluster runs: only shard "i/n" of the images (sorted by name) or the
+  // listed ones (comma-separated), as dvp_patch_match_stereo shards problems.
+  std::string shard;
+  std::string image_names;
 
   double InlierThreshold() const {
     return inlier_threshold > 0 ? inlier_threshold : delta;
@@ -83,6 +89,8 @@ struct DvpPriorOptions {
 
   // Logs the offending option and returns false when an option is invalid.
   bool Check() const;
+  // shard and image_names; throws std::invalid_argument naming the option.
+  ShardSelection Selection() const;
 };
 
 }  // namespace dvp

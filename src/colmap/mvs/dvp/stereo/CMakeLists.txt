@@ -9,7 +9,7 @@ add_library(colmap_dvp_stereo STATIC
   work_queue.h
   workers.h workers.cc
   pass_checkpoint.h pass_checkpoint.cc
-  patch_match_controller.h patch_match_controller.cc)
+  patch_match_controller.h patch_match_controller.cc sharded_pass.cc)
 target_include_directories(colmap_dvp_stereo PUBLIC "${PROJECT_SOURCE_DIR}/src")
 # The controller knows the priors only through their file format (prior_io).
 target_link_libraries(colmap_dvp_stereo PUBLIC

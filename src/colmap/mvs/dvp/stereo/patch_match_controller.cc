@@ -68,11 +68,14 @@ DvpRunSummary DvpPatchMatchController::Run() {
   options_.Check();
   ReadWorkspace();
   ReadProblems();
-  FindFinishedProblems();
+  // A run of one pass checks the final maps only where it needs them (sharded_pass.cc).
+  if (options_.pass < 0 && !options_.list_passes) FindFinishedProblems();
   FindInvolvedImages();
   ChooseNumScales();
   BuildSchedule();
+  if (options_.list_passes) return PrintSchedule();
   checkpoints_ = std::make_unique<PassCheckpoints>(workspace_->ResumeDir());
+  if (options_.pass >= 0) return RunOnePass(start);
   if (summary_.num_skipped == summary_.num_problems &&
       checkpoints_->ReadManifest().rfind(Fingerprint(), 0) != 0) {
     checkpoints_->RemoveAll();
@@ -84,7 +87,7 @@ DvpRunSummary DvpPatchMatchController::Run() {
   // workspace resumes without touching a GPU.
   CreateWorkers();
   CheckPriorsExist();
-  ReadViews();
+  ReadViews(involved_);
   PlanResume();
   LOG(INFO) << "dvp_patch_match_stereo: " << problems_.size() << " problems ("
             << summary_.num_skipped << " already done), " << num_scales_
@@ -100,7 +103,8 @@ DvpRunSummary DvpPatchMatchController::Run() {
 
 void DvpPatchMatchController::ReadWorkspace() {
   workspace_ = std::make_unique<DvpWorkspace>(workspace_path_, workspace_format_, config_path_,
-                                              options_.prior_path, options_.max_image_size);
+                                              options_.prior_path, options_.max_image_size,
+                                              options_.Selection());
   // Depth ranges: COLMAP's robust ranges from the sparse points.
   depth_ranges_ = workspace_->GetModel().ComputeDepthRanges();
 }
@@ -125,6 +129,7 @@ void DvpPatchMatchController::ReadProblems() {
   if (problems_.empty()) {
     throw std::runtime_error(workspace_->ConfigPath() + " defines no usable problems.");
   }
+  selected_.assign(problems_.size(), true);
 }
 
 // A final map that exists but fails the check is named and recomputed.
@@ -234,11 +239,9 @@ void DvpPatchMatchController::PlanResume() {
   const std::string manifest = checkpoints_->ReadManifest();
   first_pass_ = 0;
   if (!options_.overwrite && manifest.rfind(fingerprint, 0) == 0) {
-    done_before_.assign(problems_.size(), false);
+    ReadDoneBeforeFrom(manifest);
     bool intact = true;
     for (size_t i = 0; i < problems_.size(); ++i) {
-      const std::string name = workspace_->ImageName(problems_[i].ref_image_idx);
-      done_before_[i] = ListedDoneBefore(manifest, name);
       intact = intact && (!done_before_[i] || finished_[i]);
     }
     first_pass_ = LastCompletePass() + 1;
@@ -253,27 +256,42 @@ void DvpPatchMatchController::PlanResume() {
     LOG(WARNING) << "The pass states in " << checkpoints_->Dir()
                  << " are incomplete; starting the run over.";
   } else if (!manifest.empty()) {
-    LOG(WARNING) << "The pass states in " << checkpoints_->Dir()
-                 << " are of a run with other options or problems; starting over.";
-    // What that run finished is of its options: only what it found done stays.
-    for (size_t i = 0; i < problems_.size(); ++i) {
-      const std::string name = workspace_->ImageName(problems_[i].ref_image_idx);
-      if (!finished_[i] || ListedDoneBefore(manifest, name)) continue;
-      LOG(WARNING) << "The maps of " << name
-                   << " are from that interrupted run; recomputing them.";
-      finished_[i] = false;
-      --summary_.num_skipped;
-    }
+    ForgetMapsOfOtherRun(manifest);
   }
+  StartOver();
+  ReadDoneDepths();
+}
+
+void DvpPatchMatchController::ForgetMapsOfOtherRun(const std::string& manifest) {
+  LOG(WARNING) << "The pass states in " << checkpoints_->Dir()
+               << " are of a run with other options or problems; starting over.";
+  // What that run finished is of its options: only what it found done stays.
+  for (size_t i = 0; i < problems_.size(); ++i) {
+    const std::string name = workspace_->ImageName(problems_[i].ref_image_idx);
+    if (!finished_[i] || ListedDoneBefore(manifest, name)) continue;
+    LOG(WARNING) << "The maps of " << name << " are from that interrupted run; recomputing them.";
+    finished_[i] = false;
+    --summary_.num_skipped;
+  }
+}
+
+// A new run: no states, and a manifest of what was finished before it.
+void DvpPatchMatchController::StartOver() {
   first_pass_ = 0;
   done_before_ = finished_;
   checkpoints_->RemoveAll();
-  std::string record = fingerprint;
+  std::string record = Fingerprint();
   for (size_t i = 0; i < problems_.size(); ++i) {
     if (done_before_[i]) record += DoneBeforeLine(workspace_->ImageName(problems_[i].ref_image_idx));
   }
   checkpoints_->WriteManifest(record);
-  ReadDoneDepths();
+}
+
+void DvpPatchMatchController::ReadDoneBeforeFrom(const std::string& manifest) {
+  done_before_.assign(problems_.size(), false);
+  for (size_t i = 0; i < problems_.size(); ++i) {
+    done_before_[i] = ListedDoneBefore(manifest, workspace_->ImageName(problems_[i].ref_image_idx));
+  }
 }
 
 // The last pass that every problem of the run finished, or -1.
@@ -326,13 +344,14 @@ bool DvpPatchMatchController::LoadState(size_t problem_idx, const Pass& pass) {
   return true;
 }
 
-void DvpPatchMatchController::ReadViews() {
+// The views of `images` (a run of one shard reads only those its problems see).
+void DvpPatchMatchController::ReadViews(const std::vector<int>& images) {
   const size_t num_images = workspace_->GetModel().images.size();
   std::vector<bool> is_ref(num_images, false);
   for (const auto& p : problems_) is_ref[p.ref_image_idx] = true;
   const bool read_labels = options_.NeedsLabels() && workspace_->HasPriors();
   views_.assign(num_images, ViewInfo());
-  for (int idx : involved_) {
+  for (int idx : images) {
     ViewInfo& v = views_[idx];
     v = ReadView(*workspace_, idx, num_scales_);
     if (is_ref[idx] && read_labels) v.labels = workspace_->ReadLabels(idx);
@@ -346,8 +365,8 @@ void DvpPatchMatchController::ReadViews() {
 
 void DvpPatchMatchController::ReadDoneDepths() {
   for (size_t i = 0; i < problems_.size(); ++i) {
-    if (!done_before_[i]) continue;
     const int r = problems_[i].ref_image_idx;
+    if (!done_before_[i] || !IsRead(r)) continue;
     views_[r].done_depth = workspace_->ReadDepthMap(r, output_type_);
   }
 }
@@ -356,16 +375,7 @@ void DvpPatchMatchController::RunSchedule() {
   int scale = -1;
   for (const Pass& pass : schedule_) {
     if (pass.index < first_pass_) continue;
-    if (pass.scale != scale) {
-      scale = pass.scale;
-      for (size_t i = 0; i < problems_.size(); ++i) {
-        if (!done_before_[i]) continue;
-        const int r = problems_[i].ref_image_idx;
-        const ImageScale& s = views_[r].scales[scale];
-        done_depth_at_scale_[r] =
-            ResampleNearest(views_[r].done_depth, s.gray.width, s.gray.height);
-      }
-    }
+    if (pass.scale != scale) SetScale(scale = pass.scale);
     RunPass(pass);
     // Every problem has finished this pass: nothing reads the one before.
     for (size_t i = 0; i < problems_.size() && pass.index > 0; ++i) {
@@ -374,12 +384,22 @@ void DvpPatchMatchController::RunSchedule() {
   }
 }
 
+// The final depths of problems finished before the run, at `scale`.
+void DvpPatchMatchController::SetScale(int scale) {
+  for (size_t i = 0; i < problems_.size(); ++i) {
+    const int r = problems_[i].ref_image_idx;
+    if (!done_before_[i] || !IsRead(r)) continue;
+    const ImageScale& s = views_[r].scales[scale];
+    done_depth_at_scale_[r] = ResampleNearest(views_[r].done_depth, s.gray.width, s.gray.height);
+  }
+}
+
 void DvpPatchMatchController::RunPass(const Pass& pass) {
   // Snapshot source depths so every problem of this pass sees the previous
   // pass (the order of problems and workers then cannot change results).
   const std::vector<HostImage> source_depths = SnapshotSourceDepths(pass.scale);
   RunOnWorkers(problems_.size(), backends_.size(), [&](size_t worker, size_t i) {
-    if (done_before_[i] || ResumeProblem(i, pass)) return;
+    if (!selected_[i] || done_before_[i] || ResumeProblem(i, pass)) return;
     ProcessProblem(worker, i, pass, source_depths);
   });
 }
@@ -431,6 +451,7 @@ const HostImage* DvpPatchMatchController::LatestDepth(int image_idx) const {
 std::vector<HostImage> DvpPatchMatchController::SnapshotSourceDepths(int scale) const {
   std::vector<HostImage> snapshot(workspace_->GetModel().images.size());
   for (int idx : involved_) {
+    if (!IsRead(idx)) continue;
     const HostImage* d = LatestDepth(idx);
     const HostImage& size = views_[idx].scales[scale].gray;
     if (d != nullptr) {

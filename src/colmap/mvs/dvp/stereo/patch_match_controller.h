@@ -15,6 +15,7 @@
 // the others as source depths in every pass.
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -77,14 +78,19 @@ class DvpPatchMatchController {
   void BuildSchedule();
   std::string Fingerprint() const;
   void PlanResume();
+  void ForgetMapsOfOtherRun(const std::string& manifest);
+  void StartOver();
+  void ReadDoneBeforeFrom(const std::string& manifest);
   int LastCompletePass() const;
   bool MapsOfPassesBeforeExist(int first_pass) const;
   bool LoadStatesOf(int pass);
   bool LoadState(size_t problem_idx, const Pass& pass);
-  void ReadViews();
+  void ReadViews(const std::vector<int>& images);
+  bool IsRead(int image_idx) const { return !views_[image_idx].scales.empty(); }
   void ReadDoneDepths();
   void CheckPriorsExist() const;
   void RunSchedule();
+  void SetScale(int scale);
   void RunPass(const Pass& pass);
   bool ResumeProblem(size_t problem_idx, const Pass& pass);
   void VerifyOutputs() const;
@@ -94,6 +100,18 @@ class DvpPatchMatchController {
                       const std::vector<HostImage>& source_depths);
   KernelParams ProblemParams(const StereoProblem& problem, const Pass& pass) const;
   std::vector<Plane> InitialPlanes(size_t problem_idx, const Pass& pass, bool* random_init) const;
+  // One pass, of one shard (sharded_pass.cc).
+  DvpRunSummary PrintSchedule() const;
+  DvpRunSummary RunOnePass(std::chrono::steady_clock::time_point start);
+  void SelectProblems();
+  bool PlanOnePass(const Pass& pass);
+  bool AllSelectedFinished() const;
+  bool HasStateAfter(size_t problem_idx, int pass) const;
+  std::vector<int> ImagesOfSelected() const;
+  void LoadStatesFor(const Pass& previous);
+  void VerifyPassOutputs(const Pass& pass) const;
+  void RemoveStatesOfSelected(int pass) const;
+  void EndRunIfComplete();
   void LogPass(size_t worker, size_t problem_idx, const Pass& pass, const KernelParams& params,
                const PassResult& result, double seconds);
 
@@ -108,6 +126,7 @@ class DvpPatchMatchController {
   std::vector<StereoProblem> problems_;
   std::vector<bool> finished_;     // final maps exist and pass the check
   std::vector<bool> done_before_;  // finished before this run began (no pass states)
+  std::vector<bool> selected_;     // the problems this process runs (a shard's, or all)
   std::vector<Pass> schedule_;
   std::unique_ptr<PassCheckpoints> checkpoints_;
   int first_pass_ = 0;  // the first pass to run (> 0 when resuming)

@@ -95,6 +95,16 @@ void DvpPatchMatchOptions::Check() const {
   CheckRange("planar_prior_depth_sigma", kernel.planar_prior_depth_sigma, 1e-4f, 1.0f);
   CheckRange("planar_prior_normal_sigma_deg", planar_prior_normal_sigma_deg, 0.1, 90.0);
   CheckKernelParams(kernel);
+  CheckRange("pass", pass, -1, 1000);
+  if (pass < 0 && !Selection().All()) {
+    throw std::invalid_argument(
+        "--DvpPatchMatchStereo.shard and image_names need --DvpPatchMatchStereo.pass: the "
+        "passes of a schedule wait for each other, so only one pass at a time can be sharded.");
+  }
+}
+
+ShardSelection DvpPatchMatchOptions::Selection() const {
+  return ShardSelection::Parse(shard, image_names, "--DvpPatchMatchStereo.");
 }
 
 std::vector<int> DvpPatchMatchOptions::GpuIndices() const {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "colmap/mvs/dvp/kernel/pass_context.h"
+#include "colmap/mvs/dvp/util/shard_selection.h"
 
 namespace colmap {
 namespace mvs {
@@ -52,6 +53,16 @@ struct DvpPatchMatchOptions {
   // Problems whose outputs exist are skipped unless this is set.
   bool overwrite = false;
 
+  // Cluster runs (tools/dvp_slurm.py): one pass of the schedule (-1: the
+  // whole schedule), and of its problems only shard "i/n" or the listed
+  // reference images (comma-separated). The passes' states in
+  // stereo/dvp_resume/ carry a run from one pass to the next.
+  int pass = -1;
+  std::string shard;
+  std::string image_names;
+  // Print the schedule's passes (one `pass <p> ...` line each) and exit.
+  bool list_passes = false;
+
   // The paper's configuration, one switch away from the defaults: every
   // component of ours beyond the paper off (anchor_area_fallback,
   // area_aware_patches, planar_prior_weight) and the filter as the paper's
@@ -68,6 +79,9 @@ struct DvpPatchMatchOptions {
   // std::invalid_argument naming the option when it is no list of integers
   // >= 0 (or -1 alone).
   std::vector<int> GpuIndices() const;
+
+  // shard and image_names; throws std::invalid_argument as Check() does.
+  ShardSelection Selection() const;
 
   // `kernel` with the switches and the perturbation applied (the depth range,
   // anchor radius and per-pass fields are the controller's to fill in).

@@ -61,7 +61,7 @@ const char* MapTypeName(MapType type) {
 DvpWorkspace::DvpWorkspace(const std::string& workspace_path,
                            const std::string& workspace_format,
                            const std::string& config_path, const std::string& prior_path,
-                           int max_image_size)
+                           int max_image_size, const ShardSelection& shard)
     : workspace_path_(workspace_path) {
   std::string format = workspace_format;
   StringToLower(&format);
@@ -77,12 +77,15 @@ DvpWorkspace::DvpWorkspace(const std::string& workspace_path,
   priors_dir_ = prior_path.empty() ? PriorsDirectory(workspace_path) : prior_path;
   depth_dir_ = JoinPaths(stereo_dir_, "depth_maps");
   normal_dir_ = JoinPaths(stereo_dir_, "normal_maps");
-  lock_ = std::make_unique<ProcessLock>(JoinPaths(stereo_dir_, ".dvp_patch_match_stereo.lock"),
-                                        "dvp_patch_match_stereo");
-  for (const std::string& dir : {depth_dir_, normal_dir_, ResumeDir()}) {
-    CheckWritableDir(dir);
-    RemoveStaleTemporaries(dir);
+  const std::string lock_prefix = JoinPaths(stereo_dir_, ".dvp_patch_match_stereo");
+  lock_ = std::make_unique<ProcessLock>(lock_prefix + ".lock", "dvp_patch_match_stereo",
+                                        shard.All() ? LockMode::kExclusive : LockMode::kShared);
+  if (!shard.All()) {
+    shard_lock_ = std::make_unique<ProcessLock>(
+        shard.LockFileName(lock_prefix), "dvp_patch_match_stereo of " + shard.Describe());
   }
+  for (const std::string& dir : {depth_dir_, normal_dir_, ResumeDir()}) CheckWritableDir(dir);
+  if (shard.All()) RemoveTemporariesOfDeadRuns();
   ReadModel(format, max_image_size);
 }
 
@@ -187,6 +190,16 @@ std::string DvpWorkspace::NormalMapPath(int image_idx, MapType type) const {
 }
 
 std::string DvpWorkspace::ResumeDir() const { return JoinPaths(stereo_dir_, "dvp_resume"); }
+
+std::string DvpWorkspace::PlanLockPath() const {
+  return JoinPaths(stereo_dir_, ".dvp_patch_match_stereo.plan.lock");
+}
+
+void DvpWorkspace::RemoveTemporariesOfDeadRuns() const {
+  for (const std::string& dir : {depth_dir_, normal_dir_, ResumeDir()}) {
+    RemoveStaleTemporaries(dir);
+  }
+}
 
 std::string DvpWorkspace::CheckMaps(int image_idx, MapType type) const {
   const Image& image = model_.images.at(image_idx);

@@ -17,6 +17,7 @@
 #include "colmap/mvs/dvp/kernel/backend.h"
 #include "colmap/mvs/dvp/stereo/problem_config.h"
 #include "colmap/mvs/dvp/util/process_lock.h"
+#include "colmap/mvs/dvp/util/shard_selection.h"
 #include "colmap/mvs/model.h"
 
 namespace colmap {
@@ -35,10 +36,12 @@ class DvpWorkspace {
   // left there (temporaries), and reads the model with its cameras
   // downsized to max_image_size (> 0). An empty config_path is
   // stereo/patch-match.cfg, an empty prior_path stereo/dvp_priors. Throws
-  // naming the file and the fix.
+  // naming the file and the fix. A run of one shard (`shard` not All())
+  // shares the lock with the other shards, holds its shard's lock and
+  // leaves the temporaries alone: their writers may run on other hosts.
   DvpWorkspace(const std::string& workspace_path, const std::string& workspace_format,
                const std::string& config_path, const std::string& prior_path,
-               int max_image_size);
+               int max_image_size, const ShardSelection& shard = ShardSelection());
 
   const Model& GetModel() const { return model_; }
   const std::string& ConfigPath() const { return config_path_; }
@@ -64,6 +67,11 @@ class DvpWorkspace {
   std::string DepthMapPath(int image_idx, MapType type) const;
   std::string NormalMapPath(int image_idx, MapType type) const;
   std::string ResumeDir() const;
+  // stereo/.dvp_patch_match_stereo.plan.lock: the few steps of a sharded
+  // run that one shard at a time takes (starting the run, ending it).
+  std::string PlanLockPath() const;
+  // Removes the temporaries that dead runs left in the output folders.
+  void RemoveTemporariesOfDeadRuns() const;
   // Why the maps of an image are no finished output, or "" when they are:
   // a missing or corrupt file, a size other than the image's working size,
   // non-finite values, or a depth map without its normal map.
@@ -82,6 +90,7 @@ class DvpWorkspace {
 
   std::string workspace_path_;
   std::unique_ptr<ProcessLock> lock_;
+  std::unique_ptr<ProcessLock> shard_lock_;
   std::string stereo_dir_;
   std::string config_path_;
   std::string priors_dir_;

@@ -1,0 +1,233 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
+// A run of one pass of the schedule (--DvpPatchMatchStereo.pass), over all
+// problems or one shard of them: one task of a job array on a cluster
+// (tools/dvp_slurm.py). The passes of a run then meet only on the disk, in
+// the states that an uninterrupted run keeps for its resume
+// (pass_checkpoint.h): pass p of a problem reads its own planes and its
+// sources' depths after pass p - 1 from there, exactly what a single
+// process holds in memory, so the maps are those of a single process, byte
+// for byte, however the problems are sharded. The manifest (run.txt) is
+// written by the first shard of pass 0 and read by all the others; the
+// last shard of the final pass removes the states.
+#include <iostream>
+#include <stdexcept>
+
+#include "colmap/mvs/dvp/stereo/patch_match_controller.h"
+#include "colmap/util/logging.h"
+#include "colmap/util/misc.h"
+#include "colmap/util/string.h"
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+
+// `pass <p> scale <s>/<n> <name> [writes <type> maps]` per pass, for
+// drivers (one job array each) and people choosing --DvpPatchMatchStereo.pass.
+DvpRunSummary DvpPatchMatchController::PrintSchedule() const {
+  for (const Pass& pass : schedule_) {
+    std::cout << "pass " << pass.index << " scale " << num_scales_ - pass.scale << "/"
+              << num_scales_ << " " << pass.name;
+    if (pass.write_maps) std::cout << " writes " << MapTypeName(MapTypeOf(pass)) << " maps";
+    std::cout << "\n";
+  }
+  std::cout << "problems " << problems_.size() << "\noutput " << MapTypeName(output_type_)
+            << std::endl;
+  return summary_;
+}
+
+DvpRunSummary DvpPatchMatchController::RunOnePass(std::chrono::steady_clock::time_point start) {
+  if (options_.overwrite) {
+    throw std::invalid_argument(
+        "--DvpPatchMatchStereo.overwrite cannot be combined with pass: the shards of a pass "
+        "would discard each other's states. Remove stereo/depth_maps and normal_maps instead.");
+  }
+  if (options_.pass >= static_cast<int>(schedule_.size())) {
+    throw std::invalid_argument("--DvpPatchMatchStereo.pass " + std::to_string(options_.pass) +
+                                ": the schedule has passes 0 to " +
+                                std::to_string(schedule_.size() - 1) +
+                                " (--DvpPatchMatchStereo.list_passes 1 lists them).");
+  }
+  const Pass& pass = schedule_[options_.pass];
+  SelectProblems();
+  if (!PlanOnePass(pass)) return summary_;
+  for (size_t i = 0; i < problems_.size(); ++i) {
+    if (!selected_[i]) continue;
+    summary_.num_problems++;
+    // A problem that has moved on to a later pass has finished this one.
+    if (done_before_[i] || HasStateAfter(i, pass.index)) {
+      selected_[i] = false;
+      summary_.num_skipped++;
+    }
+  }
+  const std::string what = StringPrintf("pass %d (%s, scale %d/%d), %s", pass.index, pass.name,
+                                        num_scales_ - pass.scale, num_scales_,
+                                        options_.Selection().Describe().c_str());
+  if (summary_.num_skipped < summary_.num_problems) {
+    CreateWorkers();
+    CheckPriorsExist();
+    ReadViews(ImagesOfSelected());
+    ReadDoneDepths();
+    if (pass.index > 0) LoadStatesFor(schedule_[pass.index - 1]);
+    summary_.resumed_from_pass = pass.index;  // a state of this pass is its record
+    LOG(INFO) << "dvp_patch_match_stereo " << what << ": " << summary_.num_problems
+              << " problems (" << summary_.num_skipped << " done), backend " << summary_.backend;
+    SetScale(pass.scale);
+    RunPass(pass);
+    VerifyPassOutputs(pass);
+    // Every pass before this one is complete (its job array succeeded):
+    // nothing reads the states of the pass before the last.
+    RemoveStatesOfSelected(pass.index - 2);
+  }
+  if (pass.index + 1 == static_cast<int>(schedule_.size())) EndRunIfComplete();
+  summary_.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  LOG(INFO) << StringPrintf("dvp_patch_match_stereo %s finished %d problems in %.1f s",
+                            what.c_str(), summary_.num_problems - summary_.num_skipped,
+                            summary_.seconds);
+  return summary_;
+}
+
+// selected_: the problems of the shard or the listed images, in the order of
+// patch-match.cfg; a listed image that is no problem's reference is an error.
+void DvpPatchMatchController::SelectProblems() {
+  const ShardSelection selection = options_.Selection();
+  std::vector<std::string> names;
+  for (size_t i = 0; i < problems_.size(); ++i) {
+    names.push_back(workspace_->ImageName(problems_[i].ref_image_idx));
+    selected_[i] = selection.Selects(i, names.back());
+  }
+  const std::vector<std::string> unknown = selection.UnknownNames(names);
+  if (!unknown.empty()) {
+    throw std::invalid_argument("--DvpPatchMatchStereo.image_names: " + unknown.front() +
+                                " is no problem's reference image in " +
+                                workspace_->ConfigPath() + ".");
+  }
+}
+
+// done_before_ from the run's manifest, which the first shard of pass 0
+// writes. False when there is nothing to do: the run has ended.
+bool DvpPatchMatchController::PlanOnePass(const Pass& pass) {
+  const ProcessLock plan(workspace_->PlanLockPath(), "dvp_patch_match_stereo", LockMode::kWait);
+  const std::string manifest = checkpoints_->ReadManifest();
+  if (manifest.rfind(Fingerprint(), 0) == 0) {
+    ReadDoneBeforeFrom(manifest);
+    return true;
+  }
+  if (pass.index > 0) {
+    // No run in progress: it has ended (its states are removed), or never began.
+    if (AllSelectedFinished()) {
+      LOG(INFO) << "The run has ended: the maps of these problems exist; nothing to do.";
+      return false;
+    }
+    throw std::runtime_error(
+        "Pass " + std::to_string(pass.index) + " reads the states of pass " +
+        std::to_string(pass.index - 1) + " of a run with these options, and " +
+        checkpoints_->Dir() + (manifest.empty() ? " holds no run" : " holds a run with other "
+                                                                     "options or problems") +
+        ". Run the passes from 0 with the same options.");
+  }
+  FindFinishedProblems();
+  if (summary_.num_skipped == summary_.num_problems) {
+    LOG(INFO) << "All " << summary_.num_problems << " problems have their outputs already; "
+              << "nothing to do.";
+    return false;
+  }
+  if (!manifest.empty()) ForgetMapsOfOtherRun(manifest);
+  StartOver();
+  summary_ = DvpRunSummary();  // counted again for this shard
+  return true;
+}
+
+bool DvpPatchMatchController::AllSelectedFinished() const {
+  for (size_t i = 0; i < problems_.size(); ++i) {
+    if (selected_[i] && !workspace_->CheckMaps(problems_[i].ref_image_idx, output_type_).empty()) {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool DvpPatchMatchController::HasStateAfter(size_t problem_idx, int pass) const {
+  const std::string name = workspace_->ImageName(problems_[problem_idx].ref_image_idx);
+  for (const Pass& later : schedule_) {
+    if (later.index > pass && ExistsFile(checkpoints_->StatePath(name, later.index))) return true;
+  }
+  return false;
+}
+
+// The reference and source images of the selected problems, sorted.
+std::vector<int> DvpPatchMatchController::ImagesOfSelected() const {
+  std::vector<bool> read(workspace_->GetModel().images.size(), false);
+  for (size_t i = 0; i < problems_.size(); ++i) {
+    if (!selected_[i]) continue;
+    read[problems_[i].ref_image_idx] = true;
+    for (int src : problems_[i].src_image_idxs) read[src] = true;
+  }
+  std::vector<int> images;
+  for (size_t idx = 0; idx < read.size(); ++idx) {
+    if (read[idx]) images.push_back(static_cast<int>(idx));
+  }
+  return images;
+}
+
+// The states after `previous` of the selected problems (their planes) and
+// of the problems of their source images (their depths).
+void DvpPatchMatchController::LoadStatesFor(const Pass& previous) {
+  for (size_t i = 0; i < problems_.size(); ++i) {
+    const int r = problems_[i].ref_image_idx;
+    if (done_before_[i] || !IsRead(r)) continue;
+    if (!LoadState(i, previous)) {
+      throw std::runtime_error("The state of " + workspace_->ImageName(r) + " after pass " +
+                               std::to_string(previous.index) + " (" +
+                               checkpoints_->StatePath(workspace_->ImageName(r), previous.index) +
+                               ") is missing or damaged: run every shard of pass " +
+                               std::to_string(previous.index) + " first.");
+    }
+    if (!selected_[i]) states_[i].planes.clear();  // only its depths are read
+  }
+}
+
+void DvpPatchMatchController::VerifyPassOutputs(const Pass& pass) const {
+  for (size_t i = 0; i < problems_.size(); ++i) {
+    if (!selected_[i]) continue;
+    // The final pass's states may be gone already (EndRunIfComplete of
+    // another shard); its maps are its record.
+    const std::string state =
+        checkpoints_->StatePath(workspace_->ImageName(problems_[i].ref_image_idx), pass.index);
+    const bool final_pass = pass.index == schedule_.back().index;
+    std::string why = final_pass || ExistsFile(state) ? "" : state + " is missing";
+    if (why.empty() && pass.write_maps) {
+      why = workspace_->CheckMaps(problems_[i].ref_image_idx, MapTypeOf(pass));
+    }
+    if (!why.empty()) {
+      throw std::runtime_error("An output of this run did not reach the disk intact: " + why +
+                               ". Is the disk full? Rerun to recompute it.");
+    }
+  }
+}
+
+void DvpPatchMatchController::RemoveStatesOfSelected(int pass) const {
+  if (pass < 0) return;
+  for (size_t i = 0; i < problems_.size(); ++i) {
+    if (selected_[i]) checkpoints_->Remove(workspace_->ImageName(problems_[i].ref_image_idx), pass);
+  }
+}
+
+// The last shard of the final pass to end removes the run's states (and
+// what killed tasks left): a later run starts afresh, as after a single process.
+void DvpPatchMatchController::EndRunIfComplete() {
+  const ProcessLock plan(workspace_->PlanLockPath(), "dvp_patch_match_stereo", LockMode::kWait);
+  if (checkpoints_->ReadManifest().rfind(Fingerprint(), 0) != 0) return;
+  const int last = schedule_.back().index;
+  for (size_t i = 0; i < problems_.size(); ++i) {
+    const std::string name = workspace_->ImageName(problems_[i].ref_image_idx);
+    if (!done_before_[i] && !ExistsFile(checkpoints_->StatePath(name, last))) return;
+  }
+  checkpoints_->RemoveAll();
+  workspace_->RemoveTemporariesOfDeadRuns();
+  LOG(INFO) << "Every problem has finished the final pass: the run is complete.";
+}
+
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap
