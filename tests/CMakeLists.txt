@@ -38,3 +38,13 @@ add_test(NAME dvp_fault_catalogue
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/dvp_fault_catalogue_test.py"
           "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/dvp_fault_catalogue")
 set_tests_properties(dvp_fault_catalogue PROPERTIES TIMEOUT 900)
+
+# Issue #18: tools/dvp_slurm.py on a one-node SLURM cluster on localhost
+# that the test starts and stops (slurm-wlm and munge are installed when
+# missing): 3 shards per step, maps equal to a single process's, a killed
+# task resubmitted alone. Skips, saying why, where SLURM cannot run.
+add_test(NAME dvp_slurm
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/dvp_slurm_test.py"
+          "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/dvp_slurm")
+set_tests_properties(dvp_slurm PROPERTIES
+  TIMEOUT 900 RUN_SERIAL TRUE SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
