@@ -493,6 +493,82 @@ TEST_F(DvpPatchMatchTest, AnImageOfAnotherSizeThanItsCameraIsNamed) {
 INSTANTIATE_TEST_SUITE_P(GpuIndex, DvpMultiWorkerTest, ::testing::Values("0,0", "0,1"),
                          [](const auto& info) { return std::string(info.param[2] == '0' ? "TwoWorkersOneGpu" : "TwoGpus"); });
 
+// Issue #18 (sharded_pass.cc): the passes of a schedule run one at a time,
+// each in shards, in any order of the shards, write the maps of a single
+// run byte for byte, and leave no states behind.
+class DvpShardedPassTest : public DvpPatchMatchTest {
+ protected:
+  std::string RunPass(int pass, const std::string& shard) {
+    DvpPatchMatchOptions o = options_;
+    o.pass = pass;
+    o.shard = shard;
+    try {
+      RunDvpPatchMatch(o, root_.string());
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+    return "";
+  }
+};
+
+TEST_F(DvpShardedPassTest, ShardedPassesWriteTheMapsOfASingleRun) {
+  options_.num_scales = 2;
+  options_.kernel.num_iterations = 1;
+  ASSERT_EQ(RunAndCatch(), "");
+  const std::vector<std::string> single = ReadAllMaps();
+  fs::remove_all(root_ / "stereo" / "depth_maps");
+  fs::remove_all(root_ / "stereo" / "normal_maps");
+  for (int pass = 0; pass < 4; ++pass) {
+    for (const char* shard : {"1/2", "0/2"}) ASSERT_EQ(RunPass(pass, shard), "") << pass;
+    EXPECT_EQ(fs::exists(root_ / "stereo" / "dvp_resume"), pass < 3) << pass;
+  }
+  EXPECT_TRUE(ReadAllMaps() == single);
+  // The run has ended: a shard of its final pass again has nothing to do.
+  EXPECT_EQ(RunPass(3, "0/2"), "");
+  EXPECT_TRUE(ReadAllMaps() == single);
+}
+
+// A killed shard's finished problem keeps its state; the rerun skips it.
+TEST_F(DvpShardedPassTest, ARerunShardKeepsWhatItFinished) {
+  options_.kernel.num_iterations = 1;
+  ASSERT_EQ(RunPass(0, ""), "");
+  DvpPatchMatchOptions o = options_;
+  o.pass = 1;
+  o.image_names = "view1.png";
+  const DvpRunSummary first = RunDvpPatchMatch(o, root_.string());
+  EXPECT_EQ(first.num_problems, 1);
+  const DvpRunSummary again = RunDvpPatchMatch(o, root_.string());
+  EXPECT_EQ(again.resumed_from_pass, 1);
+  EXPECT_TRUE(fs::exists(root_ / "stereo" / "dvp_resume" / "view1.png.pass1.bin"));
+  EXPECT_FALSE(fs::exists(root_ / "stereo" / "dvp_resume" / "view0.png.pass1.bin"));
+}
+
+TEST_F(DvpShardedPassTest, AShardWithoutThePassBeforeIsRefusedByName) {
+  std::string error = RunPass(1, "0/2");
+  EXPECT_NE(error.find("Run the passes from 0"), std::string::npos) << error;
+  error = RunPass(9, "0/2");
+  EXPECT_NE(error.find("passes 0 to 1"), std::string::npos) << error;
+  options_.image_names = "nope.png";
+  error = RunPass(0, "");
+  EXPECT_NE(error.find("nope.png is no problem's reference"), std::string::npos) << error;
+  options_.image_names = "";
+  options_.overwrite = true;
+  error = RunPass(0, "0/2");
+  EXPECT_NE(error.find("overwrite cannot be combined with pass"), std::string::npos) << error;
+  options_.overwrite = false;
+  options_.shard = "0/2";  // without pass
+  error = RunAndCatch();
+  EXPECT_NE(error.find("need --DvpPatchMatchStereo.pass"), std::string::npos) << error;
+}
+
+// Shards share the workspace's lock: a plain run is refused while one runs.
+TEST_F(DvpShardedPassTest, APlainRunIsRefusedWhileAShardRuns) {
+  const ProcessLock shard((root_ / "stereo" / ".dvp_patch_match_stereo.lock").string(),
+                          "dvp_patch_match_stereo", LockMode::kShared);
+  EXPECT_NE(RunAndCatch().find("Another dvp_patch_match_stereo"), std::string::npos);
+  EXPECT_EQ(RunPass(0, "1/3"), "");
+}
+
 }  // namespace
 }  // namespace dvp
 }  // namespace mvs
