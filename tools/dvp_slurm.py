@@ -263,8 +263,8 @@ def submit(args, todo, home):
             sys.exit(f"dvp_slurm: sbatch {path} failed: {p.stderr.strip()}")
         previous = p.stdout.strip().split(";")[0]
         ids.append(previous)
-        shown = array_spec(tasks, 0) if step[2] > 1 else "one task"
-        print(f"{step[0]}: job {previous} ({step[1]}; tasks {shown})", flush=True)
+        shown = f"; tasks {array_spec(tasks, 0)}" if step[2] > 1 else ""
+        print(f"{step[0]}: job {previous} ({step[1]}{shown})", flush=True)
     if not args.dry_run:
         (home / "jobs.txt").write_text("\n".join(ids) + "\n")
 
