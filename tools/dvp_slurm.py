@@ -223,10 +223,11 @@ def plan(args, steps, home):
         if json.loads(settings.read_text()) != record:
             sys.exit("dvp_slurm: --resume: the last submission had other options or shards; "
                      "resubmit without --resume to start over.")
-        jobs = (home / "jobs.txt").read_text().split() if (home / "jobs.txt").is_file() else []
-        if not args.dry_run and queued_jobs(jobs):
-            sys.exit("dvp_slurm: jobs " + ", ".join(queued_jobs(jobs)) + " of the last "
-                     "submission are still queued or running; wait for them or scancel them.")
+    # Two submissions at once would run the same shards twice.
+    jobs = (home / "jobs.txt").read_text().split() if (home / "jobs.txt").is_file() else []
+    if not args.dry_run and jobs and queued_jobs(jobs):
+        sys.exit("dvp_slurm: jobs " + ", ".join(queued_jobs(jobs)) + " of the last "
+                 "submission are still queued or running; wait for them or scancel them.")
     todo, started = [], False
     for step in steps:
         done = done_tasks(home, step[0], step[2]) if args.resume else set()
