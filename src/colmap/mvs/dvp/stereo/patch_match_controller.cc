@@ -79,11 +79,14 @@ DvpRunSummary DvpPatchMatchController::Run() {
   options_.Check();
   ReadWorkspace();
   ReadProblems();
-  FindFinishedProblems();
+  // A run of one pass checks the final maps only where it needs them (sharded_pass.cc).
+  if (options_.pass < 0 && !options_.list_passes) FindFinishedProblems();
   FindInvolvedImages();
   ChooseNumScales();
   BuildSchedule();
+  if (options_.list_passes) return PrintSchedule();
   checkpoints_ = std::make_unique<PassCheckpoints>(workspace_->ResumeDir());
+  if (options_.pass >= 0) return RunOnePass(start);
   if (summary_.num_skipped == summary_.num_problems &&
       checkpoints_->ReadManifest().rfind(Fingerprint(), 0) != 0) {
     checkpoints_->RemoveAll();
@@ -112,7 +115,8 @@ DvpRunSummary DvpPatchMatchController::Run() {
 
 void DvpPatchMatchController::ReadWorkspace() {
   workspace_ = std::make_unique<DvpWorkspace>(workspace_path_, workspace_format_, config_path_,
-                                              options_.prior_path, options_.max_image_size);
+                                              options_.prior_path, options_.max_image_size,
+                                              options_.Selection());
   // Depth ranges: COLMAP's robust ranges from the sparse points.
   depth_ranges_ = workspace_->GetModel().ComputeDepthRanges();
 }
@@ -137,6 +141,7 @@ void DvpPatchMatchController::ReadProblems() {
   if (problems_.empty()) {
     throw std::runtime_error(workspace_->ConfigPath() + " defines no usable problems.");
   }
+  selected_.assign(problems_.size(), true);
 }
 
 // A final map that exists but fails the check is named and recomputed.
@@ -246,11 +251,9 @@ void DvpPatchMatchController::PlanResume() {
   const std::string manifest = checkpoints_->ReadManifest();
   first_pass_ = 0;
   if (!options_.overwrite && manifest.rfind(fingerprint, 0) == 0) {
-    done_before_.assign(problems_.size(), false);
+    ReadDoneBeforeFrom(manifest);
     bool intact = true;
     for (size_t i = 0; i < problems_.size(); ++i) {
-      const std::string name = workspace_->ImageName(problems_[i].ref_image_idx);
-      done_before_[i] = ListedDoneBefore(manifest, name);
       intact = intact && (!done_before_[i] || finished_[i]);
     }
     first_pass_ = LastCompletePass() + 1;
@@ -264,26 +267,41 @@ void DvpPatchMatchController::PlanResume() {
     LOG(WARNING) << "The pass states in " << checkpoints_->Dir()
                  << " are incomplete; starting the run over.";
   } else if (!manifest.empty()) {
-    LOG(WARNING) << "The pass states in " << checkpoints_->Dir()
-                 << " are of a run with other options or problems; starting over.";
-    // What that run finished is of its options: only what it found done stays.
-    for (size_t i = 0; i < problems_.size(); ++i) {
-      const std::string name = workspace_->ImageName(problems_[i].ref_image_idx);
-      if (!finished_[i] || ListedDoneBefore(manifest, name)) continue;
-      LOG(WARNING) << "The maps of " << name
-                   << " are from that interrupted run; recomputing them.";
-      finished_[i] = false;
-      --summary_.num_skipped;
-    }
+    ForgetMapsOfOtherRun(manifest);
   }
+  StartOver();
+}
+
+void DvpPatchMatchController::ForgetMapsOfOtherRun(const std::string& manifest) {
+  LOG(WARNING) << "The pass states in " << checkpoints_->Dir()
+               << " are of a run with other options or problems; starting over.";
+  // What that run finished is of its options: only what it found done stays.
+  for (size_t i = 0; i < problems_.size(); ++i) {
+    const std::string name = workspace_->ImageName(problems_[i].ref_image_idx);
+    if (!finished_[i] || ListedDoneBefore(manifest, name)) continue;
+    LOG(WARNING) << "The maps of " << name << " are from that interrupted run; recomputing them.";
+    finished_[i] = false;
+    --summary_.num_skipped;
+  }
+}
+
+// A new run: no states, and a manifest of what was finished before it.
+void DvpPatchMatchController::StartOver() {
   first_pass_ = 0;
   done_before_ = finished_;
   checkpoints_->RemoveAll();
-  std::string record = fingerprint;
+  std::string record = Fingerprint();
   for (size_t i = 0; i < problems_.size(); ++i) {
     if (done_before_[i]) record += DoneBeforeLine(workspace_->ImageName(problems_[i].ref_image_idx));
   }
   checkpoints_->WriteManifest(record);
+}
+
+void DvpPatchMatchController::ReadDoneBeforeFrom(const std::string& manifest) {
+  done_before_.assign(problems_.size(), false);
+  for (size_t i = 0; i < problems_.size(); ++i) {
+    done_before_[i] = ListedDoneBefore(manifest, workspace_->ImageName(problems_[i].ref_image_idx));
+  }
 }
 
 // The last pass that every problem of the run finished, or -1.
@@ -414,7 +432,7 @@ void DvpPatchMatchController::RunSchedule() {
 // this pass: the order of problems and workers cannot change results.
 void DvpPatchMatchController::RunPass(const Pass& pass) {
   RunOnWorkers(problems_.size(), backends_.size(), [&](size_t worker, size_t i) {
-    if (done_before_[i] || ResumeProblem(i, pass)) return;
+    if (!selected_[i] || done_before_[i] || ResumeProblem(i, pass)) return;
     ProcessProblem(worker, i, pass);
   });
 }

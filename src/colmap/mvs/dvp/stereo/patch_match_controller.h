@@ -20,6 +20,7 @@
 // hold more. So memory does not grow with the number of images.
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -82,6 +83,9 @@ class DvpPatchMatchController {
   void BuildSchedule();
   std::string Fingerprint() const;
   void PlanResume();
+  void ForgetMapsOfOtherRun(const std::string& manifest);
+  void StartOver();
+  void ReadDoneBeforeFrom(const std::string& manifest);
   int LastCompletePass() const;
   bool MapsOfPassesBeforeExist(int first_pass) const;
   bool StatesOfPassAreIntact(int pass) const;
@@ -99,6 +103,18 @@ class DvpPatchMatchController {
   KernelParams ProblemParams(const StereoProblem& problem, const Pass& pass) const;
   std::vector<Plane> InitialPlanes(size_t problem_idx, const Pass& pass, const ViewInfo& ref,
                                    bool* random_init) const;
+  // One pass, of one shard (sharded_pass.cc).
+  DvpRunSummary PrintSchedule() const;
+  DvpRunSummary RunOnePass(std::chrono::steady_clock::time_point start);
+  void SelectProblems();
+  bool PlanOnePass(const Pass& pass);
+  bool AllSelectedFinished() const;
+  bool HasStateAfter(size_t problem_idx, int pass) const;
+  std::vector<int> ImagesOfSelected() const;
+  void CheckStatesFor(const Pass& previous) const;
+  void VerifyPassOutputs(const Pass& pass) const;
+  void RemoveStatesOfSelected(int pass) const;
+  void EndRunIfComplete();
   void LogPass(size_t worker, size_t problem_idx, const Pass& pass, const KernelParams& params,
                const PassResult& result, double seconds);
 
@@ -113,6 +129,7 @@ class DvpPatchMatchController {
   std::vector<StereoProblem> problems_;
   std::vector<bool> finished_;     // final maps exist and pass the check
   std::vector<bool> done_before_;  // finished before this run began (no pass states)
+  std::vector<bool> selected_;     // the problems this process runs (a shard's, or all)
   std::vector<Pass> schedule_;
   std::unique_ptr<PassCheckpoints> checkpoints_;
   int first_pass_ = 0;  // the first pass to run (> 0 when resuming)
