@@ -3,6 +3,7 @@
 add_library(colmap_dvp_stereo STATIC
   patch_match_options.h patch_match_options.cc
   problem_config.h problem_config.cc
+  problem_order.h problem_order.cc
   workspace.h workspace.cc
   image_pyramid.h image_pyramid.cc
   views.h views.cc
@@ -19,7 +20,7 @@ target_link_libraries(colmap_dvp_stereo PUBLIC
 
 if(DVP_TESTS_ENABLED)
   dvp_add_test(dvp_stereo_work_queue_test
-    SRCS work_queue_test.cc bounded_cache_test.cc
+    SRCS work_queue_test.cc bounded_cache_test.cc problem_order_test.cc
     LINK_LIBS colmap_dvp_stereo)
   dvp_add_test(dvp_patch_match_options_test
     SRCS patch_match_options_test.cc

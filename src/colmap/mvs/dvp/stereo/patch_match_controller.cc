@@ -8,6 +8,7 @@
 
 #include "colmap/mvs/dvp/kernel/area_planes.h"
 #include "colmap/mvs/dvp/stereo/image_pyramid.h"
+#include "colmap/mvs/dvp/stereo/problem_order.h"
 #include "colmap/mvs/dvp/stereo/work_queue.h"
 #include "colmap/util/logging.h"
 #include "colmap/util/misc.h"
@@ -108,8 +109,11 @@ DvpRunSummary DvpPatchMatchController::Run() {
   checkpoints_->RemoveAll();
   summary_.num_image_loads = view_pixels_->NumLoads();
   summary_.seconds = SecondsSince(start);
-  LOG(INFO) << StringPrintf("dvp_patch_match_stereo finished %d problems in %.1f s",
-                            summary_.num_problems - summary_.num_skipped, summary_.seconds);
+  LOG(INFO) << StringPrintf(
+      "dvp_patch_match_stereo finished %d problems in %.1f s (%d image reads for %zu images: "
+      "more mean that cache_size is smaller than the images a pass reads)",
+      summary_.num_problems - summary_.num_skipped, summary_.seconds, summary_.num_image_loads,
+      involved_.size());
   return summary_;
 }
 
@@ -142,6 +146,7 @@ void DvpPatchMatchController::ReadProblems() {
     throw std::runtime_error(workspace_->ConfigPath() + " defines no usable problems.");
   }
   selected_.assign(problems_.size(), true);
+  order_ = CacheFriendlyOrder(problems_);
 }
 
 // A final map that exists but fails the check is named and recomputed.
@@ -431,7 +436,8 @@ void DvpPatchMatchController::RunSchedule() {
 // Every problem of a pass reads the states of the pass before, never one of
 // this pass: the order of problems and workers cannot change results.
 void DvpPatchMatchController::RunPass(const Pass& pass) {
-  RunOnWorkers(problems_.size(), backends_.size(), [&](size_t worker, size_t i) {
+  RunOnWorkers(order_.size(), backends_.size(), [&](size_t worker, size_t k) {
+    const size_t i = order_[k];
     if (!selected_[i] || done_before_[i] || ResumeProblem(i, pass)) return;
     ProcessProblem(worker, i, pass);
   });

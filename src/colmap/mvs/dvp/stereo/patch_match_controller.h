@@ -130,6 +130,7 @@ class DvpPatchMatchController {
   std::vector<bool> finished_;     // final maps exist and pass the check
   std::vector<bool> done_before_;  // finished before this run began (no pass states)
   std::vector<bool> selected_;     // the problems this process runs (a shard's, or all)
+  std::vector<size_t> order_;      // the order a pass runs them in (problem_order.h)
   std::vector<Pass> schedule_;
   std::unique_ptr<PassCheckpoints> checkpoints_;
   int first_pass_ = 0;  // the first pass to run (> 0 when resuming)
