@@ -81,6 +81,23 @@ TEST(DvpOptions, FusionReadsWhatTheLastPassWrote) {
   EXPECT_EQ(DvpFusionInputType(options), "photometric");
 }
 
+// Reads `project` as the command of `section` does: its own section, and
+// the others only known. Returns the workspace path.
+std::string ReadProjectAs(const std::string& project, const std::string& section,
+                          DvpDenseOptions* read) {
+  std::string workspace_path;
+  OptionManager manager;
+  manager.AddRequiredOption("workspace_path", &workspace_path);
+  if (section == kDvpPatchMatchSection) {
+    AddDvpPatchMatchOptions(&manager, &read->patch_match);
+  } else {
+    AddDvpPriorOptions(&manager, &read->priors);
+  }
+  AddProjectFileSections(&manager, section);
+  EXPECT_TRUE(manager.Read(project)) << section;
+  return workspace_path;
+}
+
 // project_generator's file (every COLMAP section plus ours) parses in a
 // command that knows only its own options, and carries our values.
 TEST(DvpOptions, ProjectFileRoundTrip) {
@@ -97,29 +114,18 @@ TEST(DvpOptions, ProjectFileRoundTrip) {
   written.patch_match.gpu_index = "0,1";
   written.priors.erosion = false;
   AddDvpSectionsToProjectFile(project, "/data/dense", written);
-
-  std::string workspace_path;
-  DvpDenseOptions read;
-  OptionManager manager;
-  manager.AddRequiredOption("workspace_path", &workspace_path);
-  AddDvpPatchMatchOptions(&manager, &read.patch_match);
-  AddProjectFileSections(&manager, kDvpPatchMatchSection);
-  ASSERT_TRUE(manager.Read(project));
-  EXPECT_EQ(workspace_path, "/data/dense");
-  EXPECT_EQ(read.patch_match.max_image_size, 1000);
-  EXPECT_FLOAT_EQ(read.patch_match.kernel.lambda, 0.125f);
-  EXPECT_EQ(read.patch_match.gpu_index, "0,1");
   for (const auto& entry : fs::directory_iterator(dir)) {
     EXPECT_NE(entry.path().extension(), ".tmp") << entry.path();
   }
 
-  DvpDenseOptions priors_read;
-  OptionManager priors_manager;
-  priors_manager.AddRequiredOption("workspace_path", &workspace_path);
-  AddDvpPriorOptions(&priors_manager, &priors_read.priors);
-  AddProjectFileSections(&priors_manager, kDvpPriorSection);
-  ASSERT_TRUE(priors_manager.Read(project));
-  EXPECT_FALSE(priors_read.priors.erosion);
+  DvpDenseOptions read;
+  EXPECT_EQ(ReadProjectAs(project, kDvpPatchMatchSection, &read), "/data/dense");
+  EXPECT_EQ(read.patch_match.max_image_size, 1000);
+  EXPECT_FLOAT_EQ(read.patch_match.kernel.lambda, 0.125f);
+  EXPECT_EQ(read.patch_match.gpu_index, "0,1");
+  EXPECT_TRUE(read.priors.erosion);  // not this command's section
+  EXPECT_EQ(ReadProjectAs(project, kDvpPriorSection, &read), "/data/dense");
+  EXPECT_FALSE(read.priors.erosion);
 }
 
 TEST(DvpOptions, FindsProjectPathInArgv) {
