@@ -15,6 +15,7 @@
 #include "colmap/exe/dvp_dense_stereo.h"
 #include "colmap/exe/dvp_option_fields.h"
 #include "colmap/mvs/dvp/priors/prior_io.h"
+#include "colmap/mvs/dvp/stereo/patch_match_controller.h"
 
 namespace py = pybind11;
 using colmap::mvs::dvp::DvpPatchMatchOptions;
@@ -78,7 +79,7 @@ void BindCommands(py::module_& m) {
       [](const std::string& workspace_path, const DvpPatchMatchOptions& options,
          const std::string& workspace_format, const std::string& config_path) {
         py::gil_scoped_release release;
-        colmap::RunDvpPatchMatchStereoOn(options, workspace_path, workspace_format, config_path);
+        colmap::mvs::dvp::RunDvpPatchMatch(options, workspace_path, workspace_format, config_path);
       },
       py::arg("workspace_path"), py::arg("options") = DvpPatchMatchOptions(),
       py::arg("workspace_format") = "COLMAP", py::arg("config_path") = "",

@@ -9,16 +9,6 @@
 #include "colmap/util/logging.h"
 
 namespace colmap {
-namespace {
-
-bool HasMonoDepth(const mvs::dvp::DvpPriorOptions& options, const std::string& workspace_path) {
-  const std::filesystem::path folder = options.mono_depth_path.empty()
-                                           ? std::filesystem::path(workspace_path) / "mono_depth"
-                                           : std::filesystem::path(options.mono_depth_path);
-  return std::filesystem::is_directory(folder);
-}
-
-}  // namespace
 
 void ExtractDvpPriors(const mvs::dvp::DvpPriorOptions& options, const std::string& workspace_path) {
   if (!options.Check()) throw std::invalid_argument("Invalid DvpPriors options.");
@@ -34,16 +24,9 @@ void ExtractDvpPriors(const mvs::dvp::DvpPriorOptions& options, const std::strin
                            " images:" + failures);
 }
 
-void RunDvpPatchMatchStereoOn(const mvs::dvp::DvpPatchMatchOptions& options,
-                              const std::string& workspace_path,
-                              const std::string& workspace_format,
-                              const std::string& config_path) {
-  mvs::dvp::RunDvpPatchMatch(options, workspace_path, workspace_format, config_path);
-}
-
 std::string RunDvpDenseStereo(const DvpDenseOptions& options, const std::string& workspace_path) {
   DvpDenseOptions run = options;
-  if (!HasMonoDepth(options.priors, workspace_path)) {
+  if (!std::filesystem::is_directory(options.priors.MonoDepthDir(workspace_path))) {
     LOG(INFO) << "No monocular depth for " << workspace_path
               << ": the priors take their coarse depth from a photometric DVP pass.";
     mvs::dvp::DvpPatchMatchOptions bootstrap = options.patch_match;
@@ -51,12 +34,12 @@ std::string RunDvpDenseStereo(const DvpDenseOptions& options, const std::string&
     // There are no priors yet: what needs their depth waits for the second pass.
     bootstrap.kernel.planar_prior_weight = 0.0f;
     bootstrap.init_from_prior_depth = false;
-    RunDvpPatchMatchStereoOn(bootstrap, workspace_path);
+    mvs::dvp::RunDvpPatchMatch(bootstrap, workspace_path);
     run.priors.coarse_depth_source = "depth_maps";
     run.patch_match.overwrite = true;
   }
   ExtractDvpPriors(run.priors, workspace_path);
-  RunDvpPatchMatchStereoOn(run.patch_match, workspace_path);
+  mvs::dvp::RunDvpPatchMatch(run.patch_match, workspace_path);
   return DvpFusionInputType(run.patch_match);
 }
 

@@ -13,12 +13,6 @@ namespace colmap {
 // dvp_prior_extractor. Throws std::runtime_error naming the failed images.
 void ExtractDvpPriors(const mvs::dvp::DvpPriorOptions& options, const std::string& workspace_path);
 
-// dvp_patch_match_stereo; throws what the controller throws.
-void RunDvpPatchMatchStereoOn(const mvs::dvp::DvpPatchMatchOptions& options,
-                              const std::string& workspace_path,
-                              const std::string& workspace_format = "COLMAP",
-                              const std::string& config_path = "");
-
 // Priors, then DVP PatchMatch. Without monocular maps (<workspace>/mono_depth
 // or DvpPriors.mono_depth_path), the prior's coarse depth comes from a first,
 // photometric-only DVP pass without priors, which the second pass then

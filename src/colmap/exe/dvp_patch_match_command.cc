@@ -8,6 +8,7 @@
 #include "colmap/controllers/option_manager.h"
 #include "colmap/exe/dvp_dense_stereo.h"
 #include "colmap/exe/dvp_options.h"
+#include "colmap/mvs/dvp/stereo/patch_match_controller.h"
 #include "colmap/util/logging.h"
 
 namespace colmap {
@@ -30,7 +31,7 @@ int RunDvpPatchMatchStereo(int argc, char** argv) {
   if (!CheckWorkspacePathGiven(workspace_path)) return EXIT_FAILURE;
 
   try {
-    RunDvpPatchMatchStereoOn(o, workspace_path, workspace_format, config_path);
+    mvs::dvp::RunDvpPatchMatch(o, workspace_path, workspace_format, config_path);
   } catch (const std::exception& e) {
     LOG(ERROR) << e.what();
     return EXIT_FAILURE;

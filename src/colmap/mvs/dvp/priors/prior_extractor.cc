@@ -245,9 +245,7 @@ Workspace OpenWorkspace(const DvpPriorOptions& options, const std::string& works
          "(run image_undistorter to make one).";
   Workspace workspace;
   workspace.images_dir = (root / "images").string();
-  workspace.mono_dir = options.mono_depth_path.empty()
-                           ? (root / "mono_depth").string()
-                           : options.mono_depth_path;
+  workspace.mono_dir = options.MonoDepthDir(workspace_path);
   workspace.depth_maps_dir = (root / "stereo" / "depth_maps").string();
   workspace.priors_dir = PriorsDirectory(workspace_path);
   workspace.mono_kind = options.mono_depth_type == "depth"

@@ -1,6 +1,7 @@
 // Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 #include "colmap/mvs/dvp/priors/prior_options.h"
 
+#include <filesystem>
 #include <stdexcept>
 
 #include "colmap/util/logging.h"
@@ -51,6 +52,11 @@ bool DvpPriorOptions::Check() const {
 
 ShardSelection DvpPriorOptions::Selection() const {
   return ShardSelection::Parse(shard, image_names, "--DvpPriors.");
+}
+
+std::string DvpPriorOptions::MonoDepthDir(const std::string& workspace_path) const {
+  return mono_depth_path.empty() ? (std::filesystem::path(workspace_path) / "mono_depth").string()
+                                 : mono_depth_path;
 }
 
 }  // namespace dvp

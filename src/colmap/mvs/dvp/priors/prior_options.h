@@ -83,6 +83,9 @@ struct DvpPriorOptions {
   std::string shard;
   std::string image_names;
 
+  // mono_depth_path, or <workspace>/mono_depth when it is empty.
+  std::string MonoDepthDir(const std::string& workspace_path) const;
+
   double InlierThreshold() const {
     return inlier_threshold > 0 ? inlier_threshold : delta;
   }

@@ -52,6 +52,13 @@ TEST(DvpPriorOptions, InlierThresholdFallsBackToDelta) {
   EXPECT_DOUBLE_EQ(options.InlierThreshold(), 0.3);
 }
 
+TEST(DvpPriorOptions, MonoDepthDirDefaultsToTheWorkspacesFolder) {
+  DvpPriorOptions options;
+  EXPECT_EQ(options.MonoDepthDir("/data/dense"), "/data/dense/mono_depth");
+  options.mono_depth_path = "/elsewhere/mono";
+  EXPECT_EQ(options.MonoDepthDir("/data/dense"), "/elsewhere/mono");
+}
+
 }  // namespace
 }  // namespace dvp
 }  // namespace mvs
