@@ -87,7 +87,8 @@ void VisitDvpPatchMatchOptionFields(Visitor&& visit) {
   visit("filter_max_rel_depth_diff", DVP_FIELD(kernel.filter_max_rel_depth_diff), "");
   visit("prior_path", DVP_FIELD(prior_path),
         "Priors of dvp_prior_extractor; empty: <workspace>/stereo/dvp_priors");
-  visit("init_from_prior_depth", DVP_FIELD(init_from_prior_depth), "");
+  visit("init_from_prior_depth", DVP_FIELD(init_from_prior_depth),
+        "First pass starts from the prior's coarse depth and normals, not random planes (ours)");
   visit("paper_configuration", DVP_FIELD(paper_configuration),
         "The paper's configuration: our components beyond it off");
   visit("overwrite", DVP_FIELD(overwrite),

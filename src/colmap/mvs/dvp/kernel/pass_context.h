@@ -113,8 +113,9 @@ struct KernelParams {
   int anchor_outside_source = 0;
   int anchor_tries = 4;
   // A sector with no reliable pixel of p's own area takes the nearest
-  // reliable pixel of any area (ours; the paper drops it).
-  bool anchor_area_fallback = false;
+  // reliable pixel of any area (ours; the paper drops it). On by default,
+  // with the planar prior: the suite's choice (benchmark/RESULTS.md).
+  bool anchor_area_fallback = true;
   // A pixel's own patch ignores samples of other homogeneous areas (ours:
   // the depth-edge prior applied to the patch as well as to the anchors).
   bool area_aware_patches = false;
@@ -124,8 +125,9 @@ struct KernelParams {
   // prior plane (relative depth over depth_sigma, normal angle over
   // normal_sigma), the prior plane being the anchor plane (reliable pixels
   // of p's area) or else the area's plane in the aligned monocular depth,
-  // which is also tried as a hypothesis. 0 turns it off.
-  float planar_prior_weight = 0.0f;
+  // which is also tried as a hypothesis. 0 turns it off; the default is
+  // the suite's choice (benchmark/RESULTS.md).
+  float planar_prior_weight = 0.2f;
   float planar_prior_depth_sigma = 0.02f;
   float planar_prior_normal_sigma = kPlanarPriorNormalSigmaDeg * (kPi / 180.0f);  // radians
 

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "colmap/mvs/dvp/kernel/area_planes.h"
+#include "colmap/mvs/dvp/kernel/prior_planes.h"
 #include "colmap/mvs/dvp/stereo/image_pyramid.h"
 #include "colmap/mvs/dvp/stereo/problem_order.h"
 #include "colmap/mvs/dvp/stereo/work_queue.h"
@@ -79,6 +80,7 @@ DvpRunSummary DvpPatchMatchController::Run() {
   const auto start = std::chrono::steady_clock::now();
   options_.Check();
   ReadWorkspace();
+  DropPriorsIfMissing();  // before anything reads options_ (fingerprints, passes)
   ReadProblems();
   // A run of one pass checks the final maps only where it needs them (sharded_pass.cc).
   if (options_.pass < 0 && !options_.list_passes) FindFinishedProblems();
@@ -98,7 +100,6 @@ DvpRunSummary DvpPatchMatchController::Run() {
   // Backends: created only once there is work, so that a finished
   // workspace resumes without touching a GPU.
   CreateWorkers();
-  CheckPriorsExist();
   ReadViews();
   PlanResume();
   LOG(INFO) << "dvp_patch_match_stereo: " << problems_.size() << " problems ("
@@ -202,18 +203,16 @@ void DvpPatchMatchController::ChooseNumScales() {
   summary_.num_scales = num_scales_;
 }
 
-void DvpPatchMatchController::CheckPriorsExist() const {
+// A workspace without priors runs as stock DVP would without its prior
+// maps: every part that reads them is off. The defaults read them, and a
+// drop-in run before dvp_prior_extractor must still work.
+void DvpPatchMatchController::DropPriorsIfMissing() {
   if (!(options_.NeedsLabels() || options_.NeedsPriorDepth()) || workspace_->HasPriors()) return;
-  if (options_.NeedsPriorDepth()) {
-    throw std::runtime_error(
-        std::string("--DvpPatchMatchStereo.") +
-        (options_.init_from_prior_depth ? "init_from_prior_depth" : "planar_prior_weight > 0") +
-        " needs the priors in " + workspace_->PriorsDir() +
-        "; run colmap dvp_prior_extractor first.");
-  }
   LOG(WARNING) << "No priors in " << workspace_->PriorsDir()
-               << ": running without the depth-edge aligned prior (run colmap "
-                  "dvp_prior_extractor first to use it).";
+               << ": running without the depth-edge aligned prior, the initialisation "
+                  "from the coarse depth and the planar prior (run colmap "
+                  "dvp_prior_extractor first to use them).";
+  options_ = options_.WithoutPriors();
 }
 
 void DvpPatchMatchController::BuildSchedule() {
@@ -244,7 +243,7 @@ std::string DvpPatchMatchController::Fingerprint() const {
                       workspace_->HasPriors();
   return RunFingerprint(options_.ToKernelParams(), num_scales_, options_.geom_consistency,
                         options_.num_geom_passes, options_.max_image_size,
-                        options_.init_from_prior_depth, priors ? workspace_->PriorsDir() : "",
+                        options_.InitFromPriorDepth(), priors ? workspace_->PriorsDir() : "",
                         problems);
 }
 
@@ -561,14 +560,9 @@ std::vector<Plane> DvpPatchMatchController::InitialPlanes(size_t problem_idx, co
     return UpsamplePlanes(PlanesBefore(problem_idx, pass), coarse.K, coarse.gray.width, coarse.gray.height, rs.K,
                           rs.gray.width, rs.gray.height);
   }
-  if (options_.init_from_prior_depth && !ref.prior_depth.Empty()) {
-    const HostImage d = ResampleNearest(ref.prior_depth, rs.gray.width, rs.gray.height);
-    std::vector<Plane> init(d.data.size());
-    for (size_t k = 0; k < d.data.size(); ++k) {
-      init[k].depth = d.data[k];
-      init[k].n = MakeVec3(0, 0, 0);  // InitPixel draws a facing normal
-    }
-    return init;
+  if (options_.InitFromPriorDepth() && !ref.prior_depth.Empty()) {
+    return PlanesFromPriorDepth(ResampleNearest(ref.prior_depth, rs.gray.width, rs.gray.height),
+                                rs.K);
   }
   *random_init = true;
   return {};

@@ -94,7 +94,7 @@ class DvpPatchMatchController {
   void ReadViews();
   ViewInfo LoadViewPixels(int image_idx) const;
   HostImage LoadSourceDepth(const DepthKey& key) const;
-  void CheckPriorsExist() const;
+  void DropPriorsIfMissing();
   void RunSchedule();
   void RunPass(const Pass& pass);
   bool ResumeProblem(size_t problem_idx, const Pass& pass);
@@ -118,7 +118,7 @@ class DvpPatchMatchController {
   void LogPass(size_t worker, size_t problem_idx, const Pass& pass, const KernelParams& params,
                const PassResult& result, double seconds);
 
-  const DvpPatchMatchOptions options_;
+  DvpPatchMatchOptions options_;  // WithoutPriors() where the workspace has none
   const std::string workspace_path_;
   const std::string workspace_format_;
   const std::string config_path_;

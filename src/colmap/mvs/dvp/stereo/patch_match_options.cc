@@ -154,7 +154,20 @@ bool DvpPatchMatchOptions::NeedsLabels() const {
 }
 
 bool DvpPatchMatchOptions::NeedsPriorDepth() const {
-  return init_from_prior_depth || ToKernelParams().planar_prior_weight > 0;
+  return InitFromPriorDepth() || ToKernelParams().planar_prior_weight > 0;
+}
+
+bool DvpPatchMatchOptions::InitFromPriorDepth() const {
+  return init_from_prior_depth && !paper_configuration;
+}
+
+DvpPatchMatchOptions DvpPatchMatchOptions::WithoutPriors() const {
+  DvpPatchMatchOptions options = *this;
+  options.init_from_prior_depth = false;
+  options.kernel.edge_aligned_anchors = false;
+  options.kernel.area_aware_patches = false;
+  options.kernel.planar_prior_weight = 0.0f;
+  return options;
 }
 
 }  // namespace dvp

@@ -48,7 +48,11 @@ struct DvpPatchMatchOptions {
 
   // Priors (colmap dvp_prior_extractor): <workspace>/stereo/dvp_priors unless set.
   std::string prior_path;
-  bool init_from_prior_depth = false;
+  // The first pass starts from the prior's aligned coarse depth and its
+  // surface normals instead of random planes (ours; the paper starts
+  // randomly). A textureless pixel's cost cannot pull a random plane to the
+  // surface; the coarse depth is there already. The suite's choice.
+  bool init_from_prior_depth = true;
 
   // Problems whose outputs exist are skipped unless this is set.
   bool overwrite = false;
@@ -64,9 +68,10 @@ struct DvpPatchMatchOptions {
   bool list_passes = false;
 
   // The paper's configuration, one switch away from the defaults: every
-  // component of ours beyond the paper off (anchor_area_fallback,
-  // area_aware_patches, planar_prior_weight) and the filter as the paper's
-  // code has it (filter_min_num_consistent 1), whatever those options say.
+  // component of ours beyond the paper off (init_from_prior_depth,
+  // anchor_area_fallback, area_aware_patches, planar_prior_weight) and the
+  // filter as the paper's code has it (filter_min_num_consistent 1),
+  // whatever those options say.
   bool paper_configuration = false;
 
   // Every other option: the parameters of a pass, with their defaults.
@@ -92,6 +97,11 @@ struct DvpPatchMatchOptions {
   // (init_from_prior_depth, the planar prior).
   bool NeedsLabels() const;
   bool NeedsPriorDepth() const;
+  // init_from_prior_depth unless paper_configuration.
+  bool InitFromPriorDepth() const;
+  // These options without every part that reads the priors, for a
+  // workspace that has none (dvp_prior_extractor has not run).
+  DvpPatchMatchOptions WithoutPriors() const;
 };
 
 }  // namespace dvp

@@ -57,12 +57,36 @@ TEST(DvpPatchMatchOptions, NormalPerturbationIsGivenInDegrees) {
   EXPECT_NEAR(options.ToKernelParams().normal_perturbation, DegToRad(30.0), 1e-6);
 }
 
+TEST(DvpPatchMatchOptions, DefaultsUseTheComponentsTheSuiteChose) {
+  const DvpPatchMatchOptions options;
+  const KernelParams p = options.ToKernelParams();
+  EXPECT_TRUE(options.InitFromPriorDepth());
+  EXPECT_TRUE(p.anchor_area_fallback);
+  EXPECT_GT(p.planar_prior_weight, 0.0f);
+  EXPECT_FALSE(p.area_aware_patches);
+  EXPECT_EQ(p.filter_min_consistent_views, 1);
+}
+
+TEST(DvpPatchMatchOptions, WithoutPriorsReadsNoPriorMap) {
+  DvpPatchMatchOptions options;
+  options.kernel.area_aware_patches = true;
+  ASSERT_TRUE(options.NeedsLabels() && options.NeedsPriorDepth());
+  const DvpPatchMatchOptions without = options.WithoutPriors();
+  EXPECT_FALSE(without.NeedsLabels());
+  EXPECT_FALSE(without.NeedsPriorDepth());
+  // What needs no prior map stays as it was.
+  EXPECT_EQ(without.ToKernelParams().anchor_area_fallback, options.kernel.anchor_area_fallback);
+  EXPECT_TRUE(without.kernel.use_anchors);
+}
+
 TEST(DvpPatchMatchOptions, PaperConfigurationTurnsOurComponentsOff) {
   DvpPatchMatchOptions options;
   options.kernel.anchor_area_fallback = true;
   options.kernel.area_aware_patches = true;
   options.kernel.planar_prior_weight = 0.2f;
   options.kernel.filter_min_consistent_views = 2;
+  options.init_from_prior_depth = true;
+  EXPECT_TRUE(options.InitFromPriorDepth());
   EXPECT_TRUE(options.NeedsLabels());
   EXPECT_TRUE(options.NeedsPriorDepth());
   KernelParams p = options.ToKernelParams();
@@ -73,6 +97,7 @@ TEST(DvpPatchMatchOptions, PaperConfigurationTurnsOurComponentsOff) {
   EXPECT_FALSE(p.anchor_area_fallback || p.area_aware_patches);
   EXPECT_EQ(p.planar_prior_weight, 0.0f);
   EXPECT_EQ(p.filter_min_consistent_views, 1);
+  EXPECT_FALSE(options.InitFromPriorDepth());
   // The paper's own components stay as the options say.
   EXPECT_TRUE(p.edge_aligned_anchors && p.visibility_aware_anchors);
   EXPECT_FALSE(options.NeedsPriorDepth());

@@ -64,7 +64,6 @@ DvpRunSummary DvpPatchMatchController::RunOnePass(std::chrono::steady_clock::tim
                                         options_.Selection().Describe().c_str());
   if (summary_.num_skipped < summary_.num_problems) {
     CreateWorkers();
-    CheckPriorsExist();
     // Only the images of the selected problems are read, when their
     // problems run (the caches of ReadViews load on demand).
     ReadViews();
