@@ -2,6 +2,7 @@
 # the image pyramid and the controller that schedules the kernel's passes.
 add_library(colmap_dvp_stereo STATIC
   patch_match_options.h patch_match_options.cc
+  stereo_model.h stereo_model.cc
   problem_config.h problem_config.cc
   problem_order.h problem_order.cc
   workspace.h workspace.cc
@@ -25,6 +26,9 @@ if(DVP_TESTS_ENABLED)
   dvp_add_test(dvp_patch_match_options_test
     SRCS patch_match_options_test.cc
     LINK_LIBS colmap_dvp_stereo)
+  dvp_add_test(dvp_stereo_model_test
+    SRCS stereo_model_test.cc
+    LINK_LIBS colmap_dvp_stereo colmap_scene)
   dvp_add_test(dvp_patch_match_test
     SRCS patch_match_controller_test.cc
     LINK_LIBS colmap_dvp_stereo colmap_scene)

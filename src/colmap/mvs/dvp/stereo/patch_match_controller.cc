@@ -121,8 +121,6 @@ void DvpPatchMatchController::ReadWorkspace() {
   workspace_ = std::make_unique<DvpWorkspace>(workspace_path_, workspace_format_, config_path_,
                                               options_.prior_path, options_.max_image_size,
                                               options_.Selection());
-  // Depth ranges: COLMAP's robust ranges from the sparse points.
-  depth_ranges_ = workspace_->GetModel().ComputeDepthRanges();
 }
 
 void DvpPatchMatchController::ReadProblems() {
@@ -188,7 +186,7 @@ void DvpPatchMatchController::FindInvolvedImages() {
 void DvpPatchMatchController::ChooseNumScales() {
   int max_side = 0;
   for (int idx : involved_) {
-    const Image& image = workspace_->GetModel().images[idx];
+    const Image& image = workspace_->GetModel().GetImage(idx);
     max_side = std::max<int>(max_side, std::max(image.GetWidth(), image.GetHeight()));
   }
   num_scales_ = options_.num_scales;
@@ -374,7 +372,7 @@ std::vector<Plane> DvpPatchMatchController::PlanesBefore(size_t problem_idx,
 // What each image keeps in memory for the whole run is its geometry; its
 // pixels and source depths come through caches of cache_size GB.
 void DvpPatchMatchController::ReadViews() {
-  const size_t num_images = workspace_->GetModel().images.size();
+  const size_t num_images = workspace_->GetModel().NumImages();
   problem_of_image_.assign(num_images, -1);
   for (size_t i = 0; i < problems_.size(); ++i) {
     problem_of_image_[problems_[i].ref_image_idx] = static_cast<int>(i);
@@ -531,7 +529,7 @@ KernelParams DvpPatchMatchController::ProblemParams(const StereoProblem& problem
   KernelParams params = options_.ToKernelParams();
   params.pass_index = pass.index;
   params.geometric = pass.geometric;
-  const auto [range_min, range_max] = depth_ranges_[problem.ref_image_idx];
+  const auto [range_min, range_max] = workspace_->GetModel().DepthRanges()[problem.ref_image_idx];
   params.depth_min = params.depth_min > 0 ? params.depth_min : range_min;
   params.depth_max = params.depth_max > 0 ? params.depth_max : range_max;
   const ViewInfo& ref = views_[problem.ref_image_idx];

@@ -134,7 +134,6 @@ class DvpPatchMatchController {
   std::vector<Pass> schedule_;
   std::unique_ptr<PassCheckpoints> checkpoints_;
   int first_pass_ = 0;  // the first pass to run (> 0 when resuming)
-  std::vector<std::pair<float, float>> depth_ranges_;
   std::vector<int> involved_;  // every reference and source image, sorted
   std::vector<int> problem_of_image_;  // image -> its problem, -1: none
   // Names, poses, sizes and intrinsics per scale; no pixels (view_pixels_).

@@ -14,16 +14,12 @@ namespace colmap {
 namespace mvs {
 namespace dvp {
 
-// The percentile of the source views' triangulation angles that `__auto__`
-// ranks them by, as COLMAP's own patch_match_stereo does (mvs/workspace).
-constexpr float kTriangulationAnglePercentile = 75.0f;
-
 namespace {
 
-int ImageIdx(const Model& model, const std::string& name, const std::string& path, int line) {
-  for (size_t i = 0; i < model.images.size(); ++i) {
-    if (model.GetImageName(static_cast<int>(i)) == name) return static_cast<int>(i);
-  }
+int ImageIdx(const StereoModel& model, const std::string& name, const std::string& path,
+             int line) {
+  const int idx = model.FindImage(name);
+  if (idx >= 0) return idx;
   throw std::runtime_error(path + ":" + std::to_string(line) + ": image '" + name +
                            "' is not in the sparse model (sparse/images.*).");
 }
@@ -34,7 +30,7 @@ std::string Where(const std::string& path, int line) {
 
 // Explicit sources: the reference itself and repeated names are dropped
 // with a warning (a view matched against itself would win every cost).
-std::vector<int> ExplicitSources(const Model& model, const std::vector<std::string>& names,
+std::vector<int> ExplicitSources(const StereoModel& model, const std::vector<std::string>& names,
                                  int ref_image_idx, const std::string& path, int line) {
   std::vector<int> sources;
   for (const std::string& name : names) {
@@ -53,15 +49,13 @@ std::vector<int> ExplicitSources(const Model& model, const std::vector<std::stri
 
 }  // namespace
 
-std::vector<StereoProblem> ReadStereoProblems(const Model& model, const std::string& config_path,
+std::vector<StereoProblem> ReadStereoProblems(const StereoModel& model, const std::string& config_path,
                                               double min_triangulation_angle_deg) {
   std::ifstream file(config_path);
   if (!file) {
     throw std::runtime_error("Cannot read " + config_path +
                              "; a workspace from colmap image_undistorter has one.");
   }
-  std::vector<std::map<int, int>> shared_points;
-  std::vector<std::map<int, float>> triangulation_angles;
   const float min_angle = static_cast<float>(DegToRad(min_triangulation_angle_deg));
 
   std::vector<StereoProblem> problems;
@@ -81,14 +75,10 @@ std::vector<StereoProblem> ReadStereoProblems(const Model& model, const std::str
     problem.ref_image_idx = ImageIdx(model, ref_name, config_path, ref_line);
     std::vector<std::string> items = CSVToVector<std::string>(line);
     if (items.size() == 1 && items[0] == "__all__") {
-      for (size_t i = 0; i < model.images.size(); ++i) {
+      for (size_t i = 0; i < model.NumImages(); ++i) {
         if (static_cast<int>(i) != problem.ref_image_idx) problem.src_image_idxs.push_back(i);
       }
     } else if (items.size() == 2 && items[0] == "__auto__") {
-      if (shared_points.empty()) {
-        shared_points = model.ComputeSharedPoints();
-        triangulation_angles = model.ComputeTriangulationAngles(kTriangulationAnglePercentile);
-      }
       size_t max_num = 0;
       try {
         max_num = std::stoul(items[1]);
@@ -97,12 +87,9 @@ std::vector<StereoProblem> ReadStereoProblems(const Model& model, const std::str
                                  ": expected `__auto__, N` with a number N.");
       }
       std::vector<std::pair<int, int>> candidates;
-      const auto& shared = shared_points.at(problem.ref_image_idx);
-      const auto& angles = triangulation_angles.at(problem.ref_image_idx);
-      for (const auto& [image_idx, num_points] : shared) {
-        const auto angle = angles.find(image_idx);
-        if (angle != angles.end() && angle->second >= min_angle) {
-          candidates.emplace_back(image_idx, num_points);
+      for (const ImageOverlap& overlap : model.Overlaps(problem.ref_image_idx)) {
+        if (overlap.triangulation_angle >= min_angle) {
+          candidates.emplace_back(overlap.image_idx, overlap.num_shared_points);
         }
       }
       // Most shared points first; ties by index, so the order is stable.
@@ -120,7 +107,7 @@ std::vector<StereoProblem> ReadStereoProblems(const Model& model, const std::str
     const auto first = ref_lines.emplace(problem.ref_image_idx, ref_line);
     if (!first.second) {
       LOG(WARNING) << Where(config_path, ref_line) << "reference "
-                   << model.GetImageName(problem.ref_image_idx) << " was listed at line "
+                   << model.ImageName(problem.ref_image_idx) << " was listed at line "
                    << first.first->second << " already; ignoring this entry (each problem is "
                    << "computed once, as first listed).";
       continue;

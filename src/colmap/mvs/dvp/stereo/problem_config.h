@@ -2,13 +2,14 @@
 // Reads stereo/patch-match.cfg with the semantics of COLMAP's
 // patch_match_stereo: a reference image name, then a line that is
 // `__auto__, N` (the N images sharing most sparse points with it, among those
-// with a sufficient triangulation angle), `__all__`, or explicit names.
+// with a sufficient triangulation angle; ties by index), `__all__`, or
+// explicit names.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "colmap/mvs/model.h"
+#include "colmap/mvs/dvp/stereo/stereo_model.h"
 
 namespace colmap {
 namespace mvs {
@@ -23,7 +24,7 @@ struct StereoProblem {
 // reference without a source line. Warns, naming the line, and computes
 // once: a reference listed again (the first entry counts), a source listed
 // twice; a reference listed as its own source is dropped from its sources.
-std::vector<StereoProblem> ReadStereoProblems(const Model& model, const std::string& config_path,
+std::vector<StereoProblem> ReadStereoProblems(const StereoModel& model, const std::string& config_path,
                                               double min_triangulation_angle_deg);
 
 }  // namespace dvp

@@ -157,7 +157,7 @@ bool DvpPatchMatchController::HasStateAfter(size_t problem_idx, int pass) const 
 
 // The reference and source images of the selected problems, sorted.
 std::vector<int> DvpPatchMatchController::ImagesOfSelected() const {
-  std::vector<bool> read(workspace_->GetModel().images.size(), false);
+  std::vector<bool> read(workspace_->GetModel().NumImages(), false);
   for (size_t i = 0; i < problems_.size(); ++i) {
     if (!selected_[i]) continue;
     read[problems_[i].ref_image_idx] = true;
@@ -174,7 +174,7 @@ std::vector<int> DvpPatchMatchController::ImagesOfSelected() const {
 // of the problems of their source images (their depths) are there: a pass
 // of a shard must not start before every shard of the pass before ended.
 void DvpPatchMatchController::CheckStatesFor(const Pass& previous) const {
-  std::vector<bool> read(workspace_->GetModel().images.size(), false);
+  std::vector<bool> read(workspace_->GetModel().NumImages(), false);
   for (int idx : ImagesOfSelected()) read[idx] = true;
   for (size_t i = 0; i < problems_.size(); ++i) {
     const int r = problems_[i].ref_image_idx;

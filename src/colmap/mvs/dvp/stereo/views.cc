@@ -42,7 +42,7 @@ Rigid Inverse(const Rigid& a) {
 }
 
 ViewInfo ReadViewGeometry(const DvpWorkspace& workspace, int image_idx, int num_scales) {
-  const Image& image = workspace.GetModel().images.at(image_idx);
+  const Image& image = workspace.GetModel().GetImage(image_idx);
   ViewInfo v;
   v.name = workspace.ImageName(image_idx);
   v.world_to_cam = RigidFromColmap(image.GetR(), image.GetT());

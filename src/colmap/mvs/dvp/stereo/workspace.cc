@@ -10,7 +10,6 @@
 #include "colmap/mvs/dvp/util/atomic_file.h"
 #include "colmap/mvs/dvp/util/gray_image.h"
 #include "colmap/mvs/dvp/util/mat_file.h"
-#include "colmap/mvs/dvp/util/sparse_model.h"
 #include "colmap/util/misc.h"
 #include "colmap/util/string.h"
 
@@ -97,13 +96,13 @@ void DvpWorkspace::ReadModel(const std::string& format, int max_image_size) {
       throw std::runtime_error("No sparse model in " + sparse +
                                " (images.bin or images.txt); run colmap image_undistorter first.");
     }
-    ReadSparseModel(sparse);  // COLMAP's reader would accept a truncated one
   }
-  model_.Read(workspace_path_, format);
-  for (auto& image : model_.images) {
+  model_ = StereoModel::Read(workspace_path_, format);
+  for (size_t i = 0; i < model_.NumImages(); ++i) {
+    const Image& image = model_.GetImage(static_cast<int>(i));
     original_sizes_.emplace_back(image.GetWidth(), image.GetHeight());
-    if (max_image_size > 0) image.Downsize(max_image_size, max_image_size);
   }
+  if (max_image_size > 0) model_.Downsize(max_image_size);
 }
 
 std::vector<StereoProblem> DvpWorkspace::ReadProblems(double min_triangulation_angle_deg) const {
@@ -111,7 +110,7 @@ std::vector<StereoProblem> DvpWorkspace::ReadProblems(double min_triangulation_a
 }
 
 HostImage DvpWorkspace::ReadImage(int image_idx) const {
-  const Image& image = model_.images.at(image_idx);
+  const Image& image = model_.GetImage(image_idx);
   const int width = static_cast<int>(image.GetWidth());
   const int height = static_cast<int>(image.GetHeight());
   const auto [file_width, file_height] = original_sizes_.at(image_idx);
@@ -176,7 +175,7 @@ HostImage DvpWorkspace::ReadPriorMap(const std::string& path, bool labels, int i
                                "colmap dvp_prior_extractor.");
     }
   }
-  const Image& image = model_.images.at(image_idx);
+  const Image& image = model_.GetImage(image_idx);
   return ResampleNearest(map, static_cast<int>(image.GetWidth()),
                          static_cast<int>(image.GetHeight()));
 }
@@ -202,7 +201,7 @@ void DvpWorkspace::RemoveTemporariesOfDeadRuns() const {
 }
 
 std::string DvpWorkspace::CheckMaps(int image_idx, MapType type) const {
-  const Image& image = model_.images.at(image_idx);
+  const Image& image = model_.GetImage(image_idx);
   const int w = static_cast<int>(image.GetWidth()), h = static_cast<int>(image.GetHeight());
   const std::string depth = CheckMapFile(DepthMapPath(image_idx, type), "depth map", w, h, 1);
   if (!depth.empty()) return depth;

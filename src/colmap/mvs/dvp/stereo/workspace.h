@@ -18,7 +18,7 @@
 #include "colmap/mvs/dvp/stereo/problem_config.h"
 #include "colmap/mvs/dvp/util/process_lock.h"
 #include "colmap/mvs/dvp/util/shard_selection.h"
-#include "colmap/mvs/model.h"
+#include "colmap/mvs/dvp/stereo/stereo_model.h"
 
 namespace colmap {
 namespace mvs {
@@ -31,7 +31,7 @@ const char* MapTypeName(MapType type);
 class DvpWorkspace {
  public:
   // Checks the format and that the workspace holds a readable sparse model
-  // (util/sparse_model), takes the workspace's lock, creates the output
+  // (util/compact_sparse_model's checks), takes the workspace's lock, creates the output
   // folders and checks that they are writable, removes what killed runs
   // left there (temporaries), and reads the model with its cameras
   // downsized to max_image_size (> 0). An empty config_path is
@@ -43,10 +43,10 @@ class DvpWorkspace {
                const std::string& config_path, const std::string& prior_path,
                int max_image_size, const ShardSelection& shard = ShardSelection());
 
-  const Model& GetModel() const { return model_; }
+  const StereoModel& GetModel() const { return model_; }
   const std::string& ConfigPath() const { return config_path_; }
   const std::string& PriorsDir() const { return priors_dir_; }
-  std::string ImageName(int image_idx) const { return model_.GetImageName(image_idx); }
+  const std::string& ImageName(int image_idx) const { return model_.ImageName(image_idx); }
 
   // patch-match.cfg, as patch_match_stereo reads it.
   std::vector<StereoProblem> ReadProblems(double min_triangulation_angle_deg) const;
@@ -96,7 +96,7 @@ class DvpWorkspace {
   std::string priors_dir_;
   std::string depth_dir_;
   std::string normal_dir_;
-  Model model_;
+  StereoModel model_;
   // Image sizes before max_image_size: the prior's maps have these.
   std::vector<std::pair<int, int>> original_sizes_;
 };

@@ -1,7 +1,7 @@
 # File helpers shared by the priors, the stereo controller and the benchmark's
 # evaluator: checked atomic writes, the Mat and PNG writers built on them,
-# the per-workspace process lock, the shard selection of sharded runs, the checked sparse-model reader and the
-# workspace image reader.
+# the per-workspace process lock, the shard selection of sharded runs, the checked sparse-model readers (a Reconstruction,
+# or the compact one of dense stereo) and the workspace image reader.
 add_library(colmap_dvp_util STATIC
   grid.h
   atomic_file.h atomic_file.cc
@@ -9,7 +9,9 @@ add_library(colmap_dvp_util STATIC
   png_file.h png_file.cc
   process_lock.h process_lock.cc
   shard_selection.h shard_selection.cc
+  sparse_model_errors.h sparse_model_errors.cc
   sparse_model.h sparse_model.cc
+  compact_sparse_model.h compact_sparse_model.cc
   gray_image.h gray_image.cc)
 target_include_directories(colmap_dvp_util PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(colmap_dvp_util PUBLIC colmap_util colmap_sensor colmap_scene)
@@ -17,6 +19,7 @@ target_link_libraries(colmap_dvp_util PUBLIC colmap_util colmap_sensor colmap_sc
 if(DVP_TESTS_ENABLED)
   dvp_add_test(dvp_util_test
     SRCS atomic_file_test.cc mat_file_test.cc process_lock_test.cc sparse_model_test.cc
+         compact_sparse_model_test.cc
          gray_image_test.cc shard_selection_test.cc
     LINK_LIBS colmap_dvp_util)
 endif()

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "colmap/mvs/dvp/util/sparse_model_test_scene.h"
+
 namespace colmap {
 namespace mvs {
 namespace dvp {
@@ -13,33 +15,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Three images of one camera seeing two points, written as text and binary.
 fs::path WriteModel(const std::string& name, bool text) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("dvp_sparse_model_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  Reconstruction rec;
-  rec.AddCamera(Camera::CreateFromModelName(1, "PINHOLE", 50, 64, 48));
-  for (int i = 1; i <= 3; ++i) {
-    colmap::Image image;
-    image.SetImageId(i);
-    image.SetCameraId(1);
-    image.SetName("view" + std::to_string(i) + ".png");
-    rec.AddImage(image);
-    rec.RegisterImage(i);
-    rec.Image(i).SetPoints2D({Eigen::Vector2d(10, 10), Eigen::Vector2d(20, 20)});
-  }
-  for (int k = 0; k < 2; ++k) {
-    Track track;
-    for (int i = 1; i <= 3; ++i) track.AddElement(i, k);
-    rec.AddPoint3D(Eigen::Vector3d(0, 0, 2 + k), track);
-  }
-  if (text) {
-    rec.WriteText(dir.string());
-  } else {
-    rec.WriteBinary(dir.string());
-  }
-  return dir;
+  return testing::WriteSparseModel(name, text);
 }
 
 std::string ErrorOf(const fs::path& dir) {

@@ -1,0 +1,207 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
+#include "colmap/mvs/dvp/stereo/stereo_model.h"
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+
+#include "colmap/geometry/triangulation.h"
+#include "colmap/math/math.h"
+#include "colmap/util/logging.h"
+#include "colmap/util/misc.h"
+#include "colmap/util/string.h"
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+namespace {
+
+// The percentile of a pair's triangulation angles that `__auto__` ranks
+// source images by, as COLMAP's patch_match_stereo does.
+constexpr float kTriangulationAnglePercentile = 75.0f;
+
+// mvs::Model::ComputeDepthRanges for one image's depths: the 1st and 99th
+// percentiles, stretched by a quarter.
+std::pair<float, float> DepthRange(std::vector<float>* depths) {
+  if (depths->empty()) return {-1.0f, -1.0f};
+  std::sort(depths->begin(), depths->end());
+  const float kMinPercentile = 0.01f;
+  const float kMaxPercentile = 0.99f;
+  std::pair<float, float> range((*depths)[depths->size() * kMinPercentile],
+                                (*depths)[depths->size() * kMaxPercentile]);
+  const float kStretchRatio = 0.25f;
+  range.first *= (1.0f - kStretchRatio);
+  range.second *= (1.0f + kStretchRatio);
+  return range;
+}
+
+}  // namespace
+
+StereoModel::StereoModel(const CompactSparseModel& model, const std::string& images_dir) {
+  images_.reserve(model.views.size());
+  for (const CompactSparseModel::View& view : model.views) {
+    name_to_idx_.emplace(view.name, static_cast<int>(names_.size()));
+    names_.push_back(view.name);
+    images_.emplace_back(JoinPaths(images_dir, view.name), view.width, view.height, view.K, view.R,
+                         view.T);
+  }
+  ComputeFromPoints(model);
+}
+
+StereoModel::StereoModel(const Model& model) {
+  images_ = model.images;
+  CompactSparseModel points;
+  for (size_t i = 0; i < images_.size(); ++i) {
+    names_.push_back(model.GetImageName(static_cast<int>(i)));
+    name_to_idx_.emplace(names_.back(), static_cast<int>(i));
+  }
+  for (const Model::Point& point : model.points) {
+    points.xyz.insert(points.xyz.end(), {point.x, point.y, point.z});
+    points.track_views.insert(points.track_views.end(), point.track.begin(), point.track.end());
+    points.track_begin.push_back(points.track_views.size());
+  }
+  ComputeFromPoints(points);
+}
+
+StereoModel StereoModel::Read(const std::string& workspace_path, const std::string& format) {
+  std::string format_lower = format;
+  StringToLower(&format_lower);
+  if (format_lower == "colmap") {
+    return StereoModel(ReadCompactSparseModel(JoinPaths(workspace_path, "sparse")),
+                       JoinPaths(workspace_path, "images"));
+  }
+  Model model;
+  model.Read(workspace_path, format);
+  return StereoModel(model);
+}
+
+int StereoModel::FindImage(const std::string& name) const {
+  const auto it = name_to_idx_.find(name);
+  return it == name_to_idx_.end() ? -1 : it->second;
+}
+
+void StereoModel::Downsize(int max_size) {
+  for (Image& image : images_) image.Downsize(max_size, max_size);
+}
+
+// One image at a time: its points through an inverted index of the tracks,
+// its depths and, per overlapping image, the triangulation angles of their
+// shared points, which are reduced to their percentile and dropped before
+// the next image. The float and double math is mvs::Model's, expression for
+// expression; the order in which points come differs, which neither a sort
+// nor a percentile (an order statistic) sees.
+void StereoModel::ComputeFromPoints(const CompactSparseModel& points) {
+  const size_t num_images = images_.size();
+  const size_t num_points = points.NumPoints();
+  THROW_CHECK_LT(num_points, std::numeric_limits<uint32_t>::max());
+  for (const int v : points.track_views) {
+    THROW_CHECK(v >= 0 && static_cast<size_t>(v) < num_images) << "track of a missing image";
+  }
+  std::vector<size_t> begin(num_images + 1, 0);
+  for (const int v : points.track_views) ++begin[v + 1];
+  std::partial_sum(begin.begin(), begin.end(), begin.begin());
+  std::vector<uint32_t> points_of_image(points.track_views.size());
+  {
+    std::vector<size_t> next(begin.begin(), begin.end() - 1);
+    for (size_t p = 0; p < num_points; ++p) {
+      for (size_t e = points.track_begin[p]; e < points.track_begin[p + 1]; ++e) {
+        points_of_image[next[points.track_views[e]]++] = static_cast<uint32_t>(p);
+      }
+    }
+  }
+  std::vector<Eigen::Vector3d> proj_centers(num_images);
+  for (size_t i = 0; i < num_images; ++i) {
+    Eigen::Vector3f C;
+    ComputeProjectionCenter(images_[i].GetR(), images_[i].GetT(), C.data());
+    proj_centers[i] = C.cast<double>();
+  }
+
+  depth_ranges_.assign(num_images, {-1.0f, -1.0f});
+  overlaps_.assign(num_images, {});
+  std::vector<float> depths, angles, pair_angles;
+  std::vector<int> num_pairs(num_images, 0);
+  std::vector<size_t> angle_end(num_images, 0);
+  std::vector<int> overlapping;
+  for (size_t r = 0; r < num_images; ++r) {
+    const Image& image = images_[r];
+    depths.clear();
+    overlapping.clear();
+    for (size_t k = begin[r]; k < begin[r + 1]; ++k) {
+      const size_t p = points_of_image[k];
+      const Eigen::Vector3f X(points.xyz[3 * p], points.xyz[3 * p + 1], points.xyz[3 * p + 2]);
+      const float depth =
+          Eigen::Map<const Eigen::Vector3f>(&image.GetR()[6]).dot(X) + image.GetT()[2];
+      if (depth > 0) depths.push_back(depth);
+      for (size_t e = points.track_begin[p]; e < points.track_begin[p + 1]; ++e) {
+        const int v = points.track_views[e];
+        if (v != static_cast<int>(r) && num_pairs[v]++ == 0) overlapping.push_back(v);
+      }
+    }
+    depth_ranges_[r] = DepthRange(&depths);
+
+    std::sort(overlapping.begin(), overlapping.end());
+    size_t total = 0;
+    for (const int v : overlapping) {
+      angle_end[v] = total;  // where v's angles start; advanced to their end below
+      total += num_pairs[v];
+    }
+    angles.resize(total);
+    for (size_t k = begin[r]; k < begin[r + 1]; ++k) {
+      const size_t p = points_of_image[k];
+      const Eigen::Vector3d X(points.xyz[3 * p], points.xyz[3 * p + 1], points.xyz[3 * p + 2]);
+      for (size_t e = points.track_begin[p]; e < points.track_begin[p + 1]; ++e) {
+        const int v = points.track_views[e];
+        if (v == static_cast<int>(r)) continue;
+        // The angle is symmetric in the two centres, to the bit.
+        const float angle = CalculateTriangulationAngle(proj_centers[r], proj_centers[v], X);
+        angles[angle_end[v]++] = angle;
+      }
+    }
+    overlaps_[r].reserve(overlapping.size());
+    for (const int v : overlapping) {
+      pair_angles.assign(angles.begin() + (angle_end[v] - num_pairs[v]),
+                         angles.begin() + angle_end[v]);
+      overlaps_[r].push_back(
+          {v, num_pairs[v], Percentile(pair_angles, kTriangulationAnglePercentile)});
+      num_pairs[v] = 0;
+    }
+  }
+}
+
+std::vector<std::vector<int>> StereoModel::GetMaxOverlappingImages(
+    size_t num_images, double min_triangulation_angle_deg) const {
+  const float min_triangulation_angle_rad = DegToRad(min_triangulation_angle_deg);
+  const auto by_shared_points = [](const std::pair<int, int> image1,
+                                   const std::pair<int, int> image2) {
+    return image1.second > image2.second;
+  };
+  std::vector<std::vector<int>> overlapping_images(images_.size());
+  for (size_t image_idx = 0; image_idx < images_.size(); ++image_idx) {
+    const std::vector<ImageOverlap>& overlaps = overlaps_[image_idx];
+    std::vector<std::pair<int, int>> ordered_images;
+    ordered_images.reserve(overlaps.size());
+    for (const ImageOverlap& overlap : overlaps) {
+      if (overlap.triangulation_angle >= min_triangulation_angle_rad) {
+        ordered_images.emplace_back(overlap.image_idx, overlap.num_shared_points);
+      }
+    }
+    // mvs::Model's choice of sort, ties and all: it compares with the
+    // number of overlapping images before the angle filter.
+    const size_t eff_num_images = std::min(ordered_images.size(), num_images);
+    if (eff_num_images < overlaps.size()) {
+      std::partial_sort(ordered_images.begin(), ordered_images.begin() + eff_num_images,
+                        ordered_images.end(), by_shared_points);
+    } else {
+      std::sort(ordered_images.begin(), ordered_images.end(), by_shared_points);
+    }
+    overlapping_images[image_idx].reserve(eff_num_images);
+    for (size_t i = 0; i < eff_num_images; ++i) {
+      overlapping_images[image_idx].push_back(ordered_images[i].first);
+    }
+  }
+  return overlapping_images;
+}
+
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap

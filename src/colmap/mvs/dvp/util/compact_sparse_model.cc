@@ -1,0 +1,273 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
+#include "colmap/mvs/dvp/util/compact_sparse_model.h"
+
+#include <algorithm>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <unordered_map>
+
+#include "colmap/mvs/dvp/util/sparse_model.h"
+#include "colmap/mvs/dvp/util/sparse_model_errors.h"
+#include "colmap/sensor/models.h"
+#include "colmap/util/endian.h"
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+namespace {
+
+using RowMajor3f = Eigen::Matrix<float, 3, 3, Eigen::RowMajor>;
+
+// The smallest entries of COLMAP's binary files (what each file's counts
+// are checked against, so that a corrupt count fails before it allocates).
+constexpr size_t kMinCameraBytes = 4 + 4 + 8 + 8;
+constexpr size_t kMinImageBytes = 4 + 7 * 8 + 4 + 1 + 8;
+constexpr size_t kPoint2DBytes = 8 + 8 + 8;  // x, y, point3D_id
+constexpr size_t kPoint2DIdOffset = 16;
+constexpr size_t kMinPoint3DBytes = 8 + 3 * 8 + 3 + 8 + 8;
+constexpr size_t kTrackElementBytes = 4 + 4;  // image_id, point2D_idx
+
+// A binary file of a sparse model, read with every read checked: COLMAP's
+// readers take the bytes after the end of a truncated file as data.
+class BinaryFile {
+ public:
+  explicit BinaryFile(std::string path) : path_(std::move(path)), file_(path_, std::ios::binary) {
+    if (!file_) ThrowUnreadable(path_, "it cannot be opened");
+    file_.seekg(0, std::ios::end);
+    size_ = static_cast<size_t>(file_.tellg());
+    file_.seekg(0);
+  }
+
+  template <typename T>
+  T Read() {
+    T value;
+    ReadBytes(reinterpret_cast<char*>(&value), sizeof(T));
+    return LittleEndianToNative(value);
+  }
+
+  void ReadBytes(char* data, size_t size) {
+    if (!file_.read(data, static_cast<std::streamsize>(size))) Fail("it ends inside an entry");
+  }
+
+  // A count of entries of at least `entry_bytes` each, checked against what
+  // the rest of the file can hold.
+  size_t ReadCount(size_t entry_bytes, const char* what) {
+    const uint64_t count = Read<uint64_t>();
+    const size_t remaining = Remaining();
+    if (count > remaining / entry_bytes) {
+      Fail("it says " + std::to_string(count) + " " + what + " follow, but only " +
+           std::to_string(remaining) + " bytes do");
+    }
+    return static_cast<size_t>(count);
+  }
+
+  size_t Remaining() { return size_ - static_cast<size_t>(file_.tellg()); }
+
+  // A '\0'-terminated string.
+  std::string ReadName() {
+    std::string name;
+    if (!std::getline(file_, name, '\0') || file_.eof()) Fail("it ends inside an image name");
+    return name;
+  }
+
+  void ExpectEnd() {
+    if (file_.peek() != std::ifstream::traits_type::eof()) Fail("it has bytes after its last entry");
+  }
+
+  [[noreturn]] void Fail(const std::string& why) const { ThrowUnreadable(path_, why); }
+
+ private:
+  std::string path_;
+  std::ifstream file_;
+  size_t size_ = 0;
+};
+
+struct CameraEntry {
+  size_t width = 0, height = 0;
+  RowMajor3f K;
+};
+
+std::unordered_map<camera_t, CameraEntry> ReadCameras(const std::string& path) {
+  BinaryFile file(path);
+  std::unordered_map<camera_t, CameraEntry> cameras;
+  const size_t num_cameras = file.ReadCount(kMinCameraBytes, "cameras");
+  for (size_t i = 0; i < num_cameras; ++i) {
+    Camera camera;
+    camera.camera_id = file.Read<camera_t>();
+    camera.model_id = static_cast<CameraModelId>(file.Read<int>());
+    if (!ExistsCameraModelWithId(camera.model_id)) {
+      file.Fail("camera " + std::to_string(camera.camera_id) + " has no known camera model");
+    }
+    camera.width = file.Read<uint64_t>();
+    camera.height = file.Read<uint64_t>();
+    camera.params.resize(CameraModelNumParams(camera.model_id));
+    for (double& param : camera.params) param = file.Read<double>();
+    if (!camera.VerifyParams()) {
+      file.Fail("camera " + std::to_string(camera.camera_id) + " has invalid parameters");
+    }
+    const CameraEntry entry{camera.width, camera.height, camera.CalibrationMatrix().cast<float>()};
+    if (!cameras.emplace(camera.camera_id, entry).second) {
+      file.Fail("camera " + std::to_string(camera.camera_id) + " is listed twice");
+    }
+  }
+  file.ExpectEnd();
+  return cameras;
+}
+
+struct ImageEntry {
+  image_t image_id = kInvalidImageId;
+  Rigid3d cam_from_world;
+  camera_t camera_id = kInvalidCameraId;
+  std::string name;
+  // The image's keypoints as stored: x, y, point3D_id (kPoint2DBytes each).
+  std::vector<char> points2D;
+
+  size_t NumPoints2D() const { return points2D.size() / kPoint2DBytes; }
+  point3D_t Point3DId(size_t k) const {
+    point3D_t id;
+    std::memcpy(&id, points2D.data() + k * kPoint2DBytes + kPoint2DIdOffset, sizeof(id));
+    return LittleEndianToNative(id);
+  }
+};
+
+// Calls `visit` with each image of images.bin in turn (one entry in memory).
+void ForEachImage(const std::string& path, const std::function<void(const ImageEntry&)>& visit) {
+  BinaryFile file(path);
+  const size_t num_images = file.ReadCount(kMinImageBytes, "images");
+  ImageEntry image;
+  for (size_t i = 0; i < num_images; ++i) {
+    image.image_id = file.Read<image_t>();
+    // As ReadImagesBinary: w, x, y, z, then normalized.
+    Eigen::Quaterniond& rotation = image.cam_from_world.rotation;
+    rotation.w() = file.Read<double>();
+    rotation.x() = file.Read<double>();
+    rotation.y() = file.Read<double>();
+    rotation.z() = file.Read<double>();
+    rotation.normalize();
+    for (int k = 0; k < 3; ++k) image.cam_from_world.translation(k) = file.Read<double>();
+    image.camera_id = file.Read<camera_t>();
+    image.name = file.ReadName();
+    image.points2D.resize(file.ReadCount(kPoint2DBytes, "keypoints") * kPoint2DBytes);
+    file.ReadBytes(image.points2D.data(), image.points2D.size());
+    if (image.image_id == kInvalidImageId) file.Fail("image " + image.name + " has no valid id");
+    visit(image);
+  }
+  file.ExpectEnd();
+}
+
+CompactSparseModel ReadBinaryModel(const SparseModelFiles& files) {
+  CompactSparseModel model;
+  std::unordered_map<image_t, int> view_of_image;
+  {
+    const std::unordered_map<camera_t, CameraEntry> cameras = ReadCameras(files.cameras);
+    ForEachImage(files.images, [&](const ImageEntry& image) {
+      const auto camera = cameras.find(image.camera_id);
+      if (camera == cameras.end()) ThrowMissingCamera(files, image.name, image.camera_id);
+      if (!view_of_image.emplace(image.image_id, static_cast<int>(model.views.size())).second) {
+        ThrowUnreadable(files.images,
+                        "image id " + std::to_string(image.image_id) + " is listed twice");
+      }
+      CompactSparseModel::View view;
+      view.name = image.name;
+      view.width = camera->second.width;
+      view.height = camera->second.height;
+      Eigen::Map<RowMajor3f>(view.K) = camera->second.K;
+      Eigen::Map<RowMajor3f>(view.R) = image.cam_from_world.rotation.toRotationMatrix().cast<float>();
+      Eigen::Map<Eigen::Vector3f>(view.T) = image.cam_from_world.translation.cast<float>();
+      model.views.push_back(std::move(view));
+    });
+  }
+  if (model.views.empty()) ThrowNoImages(files);
+
+  std::vector<point3D_t> point_ids;
+  {
+    BinaryFile file(files.points);
+    const size_t num_points = file.ReadCount(kMinPoint3DBytes, "points");
+    point_ids.reserve(num_points);
+    model.xyz.reserve(3 * num_points);
+    model.track_begin.reserve(num_points + 1);
+    // The rest of the file, less the points' fixed parts, is track elements:
+    // reserved at once, the largest array is never copied as it grows.
+    model.track_views.reserve((file.Remaining() - std::min(file.Remaining(),
+                                                            num_points * kMinPoint3DBytes)) /
+                              kTrackElementBytes);
+    std::vector<char> track;
+    for (size_t i = 0; i < num_points; ++i) {
+      const point3D_t point_id = file.Read<point3D_t>();
+      point_ids.push_back(point_id);
+      for (int k = 0; k < 3; ++k) model.xyz.push_back(static_cast<float>(file.Read<double>()));
+      for (int k = 0; k < 3; ++k) file.Read<uint8_t>();  // colour
+      file.Read<double>();                                // reprojection error
+      track.resize(file.ReadCount(kTrackElementBytes, "track elements") * kTrackElementBytes);
+      file.ReadBytes(track.data(), track.size());
+      for (size_t e = 0; e < track.size(); e += kTrackElementBytes) {
+        image_t image_id;
+        std::memcpy(&image_id, track.data() + e, sizeof(image_id));
+        image_id = LittleEndianToNative(image_id);
+        const auto view = view_of_image.find(image_id);
+        if (view == view_of_image.end()) {
+          ThrowMissingImage(files, point_id, image_id, model.views.size());
+        }
+        model.track_views.push_back(view->second);
+      }
+      model.track_begin.push_back(model.track_views.size());
+    }
+    file.ExpectEnd();
+  }
+  std::sort(point_ids.begin(), point_ids.end());
+  const auto twice = std::adjacent_find(point_ids.begin(), point_ids.end());
+  if (twice != point_ids.end()) {
+    ThrowUnreadable(files.points, "point id " + std::to_string(*twice) + " is listed twice");
+  }
+  // Second pass: the points an image observes are known only now.
+  ForEachImage(files.images, [&](const ImageEntry& image) {
+    for (size_t k = 0; k < image.NumPoints2D(); ++k) {
+      const point3D_t id = image.Point3DId(k);
+      if (id != kInvalidPoint3DId &&
+          !std::binary_search(point_ids.begin(), point_ids.end(), id)) {
+        ThrowMissingPoint(files, image.name, id, point_ids.size());
+      }
+    }
+  });
+  return model;
+}
+
+}  // namespace
+
+CompactSparseModel CompactFromReconstruction(const Reconstruction& reconstruction) {
+  CompactSparseModel model;
+  std::unordered_map<image_t, int> view_of_image;
+  for (const image_t image_id : reconstruction.RegImageIds()) {
+    const Image& image = reconstruction.Image(image_id);
+    const Camera& camera = reconstruction.Camera(image.CameraId());
+    CompactSparseModel::View view;
+    view.name = image.Name();
+    view.width = camera.width;
+    view.height = camera.height;
+    Eigen::Map<RowMajor3f>(view.K) = camera.CalibrationMatrix().cast<float>();
+    Eigen::Map<RowMajor3f>(view.R) = image.CamFromWorld().rotation.toRotationMatrix().cast<float>();
+    Eigen::Map<Eigen::Vector3f>(view.T) = image.CamFromWorld().translation.cast<float>();
+    view_of_image.emplace(image_id, static_cast<int>(model.views.size()));
+    model.views.push_back(std::move(view));
+  }
+  model.xyz.reserve(3 * reconstruction.NumPoints3D());
+  for (const auto& [point_id, point] : reconstruction.Points3D()) {
+    for (int k = 0; k < 3; ++k) model.xyz.push_back(static_cast<float>(point.xyz(k)));
+    for (const TrackElement& element : point.track.Elements()) {
+      model.track_views.push_back(view_of_image.at(element.image_id));
+    }
+    model.track_begin.push_back(model.track_views.size());
+  }
+  return model;
+}
+
+CompactSparseModel ReadCompactSparseModel(const std::string& sparse_dir) {
+  const SparseModelFiles files = FindSparseModelFiles(sparse_dir);
+  if (files.text) return CompactFromReconstruction(ReadSparseModel(sparse_dir));
+  return ReadBinaryModel(files);
+}
+
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap

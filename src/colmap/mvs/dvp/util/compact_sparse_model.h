@@ -1,0 +1,58 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
+// A workspace's sparse model as dense stereo needs it: each image's name and
+// geometry, each point's position and the images of its track, in a few
+// bytes per observation. Reconstruction (and COLMAP's mvs::Model, which
+// builds one) keeps every keypoint and track element as objects, several
+// times the size of the files; this reads binary models streaming, one
+// entry at a time, and keeps nothing of the keypoints.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "colmap/scene/reconstruction.h"
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+
+struct CompactSparseModel {
+  // One registered image, its matrices in float and row-major as mvs::Model
+  // makes them for mvs::Image (K of its camera, R and T of cam_from_world).
+  struct View {
+    std::string name;
+    size_t width = 0, height = 0;
+    float K[9] = {};
+    float R[9] = {};
+    float T[3] = {};
+  };
+  // In the order of the images file: the indices mvs::Model gives them.
+  std::vector<View> views;
+  // x, y, z of each point, in float as mvs::Model keeps them.
+  std::vector<float> xyz;
+  // The track of point p: track_views[track_begin[p] .. track_begin[p + 1]),
+  // view indices, an image seeing a point twice listed twice (as COLMAP's
+  // tracks do). track_begin has one entry more than there are points.
+  std::vector<size_t> track_begin{0};
+  std::vector<int> track_views;
+
+  size_t NumPoints() const { return track_begin.size() - 1; }
+};
+
+// Reads the model in `sparse_dir` (binary if all three .bin files exist,
+// else text, as Reconstruction::Read) with the checks of ReadSparseModel:
+// a file that is truncated, has bytes after its last entry, or lists an id
+// twice, an image of a camera that cameras lacks, an observation of a point
+// that points3D lacks and a track element of an image that images lacks
+// throw std::invalid_argument naming the file. Binary files are read
+// entry by entry; text ones through ReadSparseModel.
+CompactSparseModel ReadCompactSparseModel(const std::string& sparse_dir);
+
+// The registered images in RegImageIds' order and the points in Points3D's,
+// as mvs::Model reads a Reconstruction.
+CompactSparseModel CompactFromReconstruction(const Reconstruction& reconstruction);
+
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap

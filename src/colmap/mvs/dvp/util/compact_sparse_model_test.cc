@@ -1,0 +1,124 @@
+// Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
+#include "colmap/mvs/dvp/util/compact_sparse_model.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "colmap/mvs/dvp/util/sparse_model.h"
+#include "colmap/mvs/dvp/util/sparse_model_test_scene.h"
+
+namespace colmap {
+namespace mvs {
+namespace dvp {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::WriteSparseModel;
+
+std::string ErrorOf(const fs::path& dir) {
+  try {
+    ReadCompactSparseModel(dir.string());
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void Truncate(const fs::path& path, size_t bytes_off) {
+  fs::resize_file(path, fs::file_size(path) - bytes_off);
+}
+
+#define EXPECT_NAMES(error, text) \
+  EXPECT_NE((error).find(text), std::string::npos) << (error)
+
+TEST(CompactSparseModel, ReadsTextAndBinaryAsReconstructionHasThem) {
+  for (const bool text : {true, false}) {
+    const fs::path dir = WriteSparseModel(text ? "compact_text" : "compact_binary", text, 3, 2);
+    const CompactSparseModel model = ReadCompactSparseModel(dir.string());
+    const CompactSparseModel expected = CompactFromReconstruction(ReadSparseModel(dir.string()));
+    ASSERT_EQ(model.views.size(), 3u);
+    ASSERT_EQ(model.NumPoints(), 2u);
+    for (size_t i = 0; i < 3; ++i) {
+      EXPECT_EQ(model.views[i].name, expected.views[i].name);
+      EXPECT_EQ(model.views[i].width, 64u);
+      EXPECT_EQ(model.views[i].K[0], 50.0f);
+      EXPECT_EQ(model.views[i].R[8], 1.0f);
+    }
+    EXPECT_EQ(model.track_views, expected.track_views);
+    EXPECT_EQ(model.track_views.size(), 6u);
+    EXPECT_EQ(model.track_begin, (std::vector<size_t>{0, 3, 6}));
+    // Points2: z = 2 and 3 (in some order in the text reader's map).
+    EXPECT_EQ(model.xyz[2] + model.xyz[5], 5.0f);
+  }
+}
+
+TEST(CompactSparseModel, TruncatedBinaryFilesAreNamed) {
+  for (const char* name : {"cameras.bin", "images.bin", "points3D.bin"}) {
+    for (const size_t cut : {1, 9}) {
+      const fs::path dir = WriteSparseModel(std::string("compact_cut_") + name, false);
+      Truncate(dir / name, cut);
+      EXPECT_NAMES(ErrorOf(dir), "Cannot read " + (dir / name).string());
+      EXPECT_NAMES(ErrorOf(dir), "truncated or corrupt");
+    }
+  }
+}
+
+TEST(CompactSparseModel, TrailingBytesAndAnEmptyFileAreNamed) {
+  const fs::path dir = WriteSparseModel("compact_trailing", false);
+  std::ofstream(dir / "images.bin", std::ios::app | std::ios::binary) << "xyz";
+  EXPECT_NAMES(ErrorOf(dir), (dir / "images.bin").string() + " (it has bytes after its last entry)");
+  const fs::path empty = WriteSparseModel("compact_empty", false);
+  std::ofstream(empty / "points3D.bin", std::ios::trunc).close();
+  EXPECT_NAMES(ErrorOf(empty), "Cannot read " + (empty / "points3D.bin").string());
+}
+
+TEST(CompactSparseModel, ACountLargerThanTheFileIsNamedBeforeItAllocates) {
+  const fs::path dir = WriteSparseModel("compact_count", false);
+  std::fstream file(dir / "points3D.bin", std::ios::in | std::ios::out | std::ios::binary);
+  const uint64_t huge = uint64_t{1} << 60;
+  file.write(reinterpret_cast<const char*>(&huge), sizeof(huge));
+  file.close();
+  EXPECT_NAMES(ErrorOf(dir), "it says 1152921504606846976 points follow");
+}
+
+// Files of another model: the references of the ones left dangle.
+TEST(CompactSparseModel, DanglingReferencesNameTheFiles) {
+  for (const bool text : {false, true}) {
+    const std::string ext = text ? ".txt" : ".bin";
+    const fs::path dir = WriteSparseModel("compact_dangling", text, 3, 2);
+    const fs::path fewer_images = WriteSparseModel("compact_fewer_images", text, 2, 2);
+    const fs::path fewer_points = WriteSparseModel("compact_fewer_points", text, 3, 1);
+    const fs::path other_camera = WriteSparseModel("compact_other_camera", text, 3, 2, 7);
+
+    fs::copy_file(other_camera / ("cameras" + ext), dir / ("cameras" + ext),
+                  fs::copy_options::overwrite_existing);
+    EXPECT_NAMES(ErrorOf(dir), (dir / ("images" + ext)).string() + ": image view");
+    EXPECT_NAMES(ErrorOf(dir), "refers to camera 1, which " +
+                                   (dir / ("cameras" + ext)).string() + " lacks");
+
+    const fs::path points_dir = WriteSparseModel("compact_dangling_points", text, 3, 2);
+    fs::copy_file(fewer_points / ("points3D" + ext), points_dir / ("points3D" + ext),
+                  fs::copy_options::overwrite_existing);
+    EXPECT_NAMES(ErrorOf(points_dir), "observes point 2, which " +
+                                          (points_dir / ("points3D" + ext)).string() + " lacks");
+
+    const fs::path images_dir = WriteSparseModel("compact_dangling_images", text, 3, 2);
+    fs::copy_file(fewer_images / ("images" + ext), images_dir / ("images" + ext),
+                  fs::copy_options::overwrite_existing);
+    EXPECT_NAMES(ErrorOf(images_dir), (images_dir / ("points3D" + ext)).string() + ": point ");
+    EXPECT_NAMES(ErrorOf(images_dir), "is seen by image 3, which " +
+                                          (images_dir / ("images" + ext)).string() + " lacks");
+  }
+}
+
+TEST(CompactSparseModel, AModelWithoutImagesIsNamed) {
+  const fs::path dir = WriteSparseModel("compact_no_images", false, 0, 0);
+  EXPECT_NAMES(ErrorOf(dir), (dir / "images.bin").string() + " holds no images");
+}
+
+}  // namespace
+}  // namespace dvp
+}  // namespace mvs
+}  // namespace colmap
