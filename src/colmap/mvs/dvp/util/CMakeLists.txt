@@ -1,7 +1,8 @@
 # File helpers shared by the priors, the stereo controller and the benchmark's
 # evaluator: checked atomic writes, the Mat and PNG writers built on them,
-# the per-workspace process lock, the shard selection of sharded runs, the checked sparse-model readers (a Reconstruction,
-# or the compact one of dense stereo) and the workspace image reader.
+# the per-workspace process lock, the shard selection of sharded runs, the
+# checked sparse-model readers (a Reconstruction, or the compact one of dense
+# stereo) and the workspace image reader.
 add_library(colmap_dvp_util STATIC
   grid.h
   atomic_file.h atomic_file.cc
