@@ -126,6 +126,7 @@ TEST(SearchAnchors, EdgeAlignedAnchorsStayInTheHomogeneousArea) {
   EXPECT_GT(anchors_right_of_boundary(), 0);
 
   hc.ctx.params.edge_aligned_anchors = true;
+  hc.ctx.params.anchor_area_fallback = false;  // the paper's S': p's own area only
   SearchAnchors(hc.ctx, px, py);
   EXPECT_GE(hc.num_anchors[idx], 4);
   EXPECT_LT(hc.num_anchors[idx], kNumAnchors);

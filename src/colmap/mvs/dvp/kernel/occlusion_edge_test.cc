@@ -85,9 +85,15 @@ struct BoardBeforeWall {
 
 TEST(AreaAwarePatches, StopForegroundFatteningAtAnOcclusionEdge) {
   auto backend = CreateCpuBackend(-1);
+  // The paper's anchors: the anchor fallback (a default of ours) hands the
+  // plain wall's pixels anchors on the board, which undoes what area-aware
+  // patches do here (100 % fattening with both on; benchmark/RESULTS.md).
   BoardBeforeWall before;
+  before.problem.params.anchor_area_fallback = false;
+  before.problem.params.planar_prior_weight = 0.0f;
   const double fat_before = before.Fattening(backend->RunPass(before.problem).planes);
   BoardBeforeWall after;
+  after.problem.params = before.problem.params;
   after.problem.params.area_aware_patches = true;
   const double fat_after = after.Fattening(backend->RunPass(after.problem).planes);
   std::cout << "wall pixels beside the edge at the board's depth: " << 100 * fat_before

@@ -118,6 +118,8 @@ TEST(PlanarPrior, SolvesAPlainWallAroundACoplanarPoster) {
 TEST(PlanarPrior, OffLeavesTheResultUnchanged) {
   auto backend = CreateCpuBackend(2);
   PosterWall a(0.0f), b(0.0f);
+  a.problem.params.planar_prior_weight = 0.0f;  // off, and the paper's anchors
+  a.problem.params.anchor_area_fallback = false;
   b.UsePlanarPrior(0.0f);  // monocular planes given, but weight 0
   b.problem.params.anchor_area_fallback = false;
   const PassResult ra = backend->RunPass(a.problem);

@@ -121,6 +121,12 @@ class DvpPatchMatchTest : public ::testing::Test {
     }
     return "";
   }
+  // The parts that read the prior's depth off: these tests write labels only.
+  void UseLabelsOnly() {
+    options_.init_from_prior_depth = false;
+    options_.kernel.planar_prior_weight = 0.0f;
+  }
+
   void WriteLabels(const std::string& name, int w, int h) {
     fs::create_directories(root_ / "stereo" / "dvp_priors");
     Mat<float> labels(w, h, 1);
@@ -205,6 +211,7 @@ TEST_F(DvpPatchMatchTest, ResumeRecomputesFinishedOutputsThatFailTheCheck) {
 }
 
 TEST_F(DvpPatchMatchTest, MissingPriorFileIsNamed) {
+  UseLabelsOnly();
   WriteLabels("view0.png", kW, kH);  // priors exist, but not for view1 and view2
   const std::string error = RunAndCatch();
   const bool names_missing_one = error.find("view1.png.labels.bin is missing") != std::string::npos ||
@@ -222,6 +229,7 @@ TEST_F(DvpPatchMatchTest, PriorOfTheWrongAspectRatioIsNamed) {
 }
 
 TEST_F(DvpPatchMatchTest, CorruptPriorIsNamed) {
+  UseLabelsOnly();
   for (int i = 0; i < 3; ++i) WriteLabels("view" + std::to_string(i) + ".png", kW, kH);
   std::ofstream(root_ / "stereo" / "dvp_priors" / "view2.png.labels.bin") << "96&72&1&garbage";
   const std::string error = RunAndCatch();
