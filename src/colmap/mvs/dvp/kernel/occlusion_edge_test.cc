@@ -85,9 +85,9 @@ struct BoardBeforeWall {
 
 TEST(AreaAwarePatches, StopForegroundFatteningAtAnOcclusionEdge) {
   auto backend = CreateCpuBackend(-1);
-  // The paper's anchors: the anchor fallback (a default of ours) hands the
-  // plain wall's pixels anchors on the board, which undoes what area-aware
-  // patches do here (100 % fattening with both on; benchmark/RESULTS.md).
+  // The paper's anchors: the anchor fallback (ours, off by default) hands
+  // the plain wall's pixels anchors on the board, which undoes what
+  // area-aware patches do here (100 % fattening with both on).
   BoardBeforeWall before;
   before.problem.params.anchor_area_fallback = false;
   before.problem.params.planar_prior_weight = 0.0f;

@@ -113,9 +113,11 @@ struct KernelParams {
   int anchor_outside_source = 0;
   int anchor_tries = 4;
   // A sector with no reliable pixel of p's own area takes the nearest
-  // reliable pixel of any area (ours; the paper drops it). On by default,
-  // with the planar prior: the suite's choice (benchmark/RESULTS.md).
-  bool anchor_area_fallback = true;
+  // reliable pixel of any area (ours; the paper drops it). Off: with the
+  // planar prior on, the suite scored higher without it (benchmark/
+  // RESULTS.md), and it hands a plain background's pixels anchors on the
+  // foreground beside it (occlusion_edge_test.cc).
+  bool anchor_area_fallback = false;
   // A pixel's own patch ignores samples of other homogeneous areas (ours:
   // the depth-edge prior applied to the patch as well as to the anchors).
   bool area_aware_patches = false;

@@ -61,7 +61,7 @@ TEST(DvpPatchMatchOptions, DefaultsUseTheComponentsTheSuiteChose) {
   const DvpPatchMatchOptions options;
   const KernelParams p = options.ToKernelParams();
   EXPECT_TRUE(options.InitFromPriorDepth());
-  EXPECT_TRUE(p.anchor_area_fallback);
+  EXPECT_FALSE(p.anchor_area_fallback);
   EXPECT_GT(p.planar_prior_weight, 0.0f);
   EXPECT_FALSE(p.area_aware_patches);
   EXPECT_EQ(p.filter_min_consistent_views, 1);
@@ -70,6 +70,7 @@ TEST(DvpPatchMatchOptions, DefaultsUseTheComponentsTheSuiteChose) {
 TEST(DvpPatchMatchOptions, WithoutPriorsReadsNoPriorMap) {
   DvpPatchMatchOptions options;
   options.kernel.area_aware_patches = true;
+  options.kernel.anchor_area_fallback = true;
   ASSERT_TRUE(options.NeedsLabels() && options.NeedsPriorDepth());
   const DvpPatchMatchOptions without = options.WithoutPriors();
   EXPECT_FALSE(without.NeedsLabels());
