@@ -168,40 +168,6 @@ void StereoModel::ComputeFromPoints(const CompactSparseModel& points) {
   }
 }
 
-std::vector<std::vector<int>> StereoModel::GetMaxOverlappingImages(
-    size_t num_images, double min_triangulation_angle_deg) const {
-  const float min_triangulation_angle_rad = DegToRad(min_triangulation_angle_deg);
-  const auto by_shared_points = [](const std::pair<int, int> image1,
-                                   const std::pair<int, int> image2) {
-    return image1.second > image2.second;
-  };
-  std::vector<std::vector<int>> overlapping_images(images_.size());
-  for (size_t image_idx = 0; image_idx < images_.size(); ++image_idx) {
-    const std::vector<ImageOverlap>& overlaps = overlaps_[image_idx];
-    std::vector<std::pair<int, int>> ordered_images;
-    ordered_images.reserve(overlaps.size());
-    for (const ImageOverlap& overlap : overlaps) {
-      if (overlap.triangulation_angle >= min_triangulation_angle_rad) {
-        ordered_images.emplace_back(overlap.image_idx, overlap.num_shared_points);
-      }
-    }
-    // mvs::Model's choice of sort, ties and all: it compares with the
-    // number of overlapping images before the angle filter.
-    const size_t eff_num_images = std::min(ordered_images.size(), num_images);
-    if (eff_num_images < overlaps.size()) {
-      std::partial_sort(ordered_images.begin(), ordered_images.begin() + eff_num_images,
-                        ordered_images.end(), by_shared_points);
-    } else {
-      std::sort(ordered_images.begin(), ordered_images.end(), by_shared_points);
-    }
-    overlapping_images[image_idx].reserve(eff_num_images);
-    for (size_t i = 0; i < eff_num_images; ++i) {
-      overlapping_images[image_idx].push_back(ordered_images[i].first);
-    }
-  }
-  return overlapping_images;
-}
-
 }  // namespace dvp
 }  // namespace mvs
 }  // namespace colmap

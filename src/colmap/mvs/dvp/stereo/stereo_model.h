@@ -59,10 +59,6 @@ class StereoModel {
   const std::vector<ImageOverlap>& Overlaps(int image_idx) const {
     return overlaps_.at(image_idx);
   }
-  // mvs::Model::GetMaxOverlappingImages, ties included (the same sort of
-  // the same sequence).
-  std::vector<std::vector<int>> GetMaxOverlappingImages(size_t num_images,
-                                                        double min_triangulation_angle_deg) const;
 
  private:
   // The depth ranges and overlaps from the points and tracks of `points`

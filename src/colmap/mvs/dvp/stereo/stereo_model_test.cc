@@ -156,16 +156,6 @@ TEST_P(StereoModelTest, OverlapsAreMvsModelsSharedPointsAndAngles) {
   EXPECT_TRUE(model_.Overlaps(Idx(kBlindImage)).empty());
 }
 
-TEST_P(StereoModelTest, MaxOverlappingImagesAreMvsModels) {
-  for (const size_t num : {1, 3, 5, 100}) {
-    for (const double angle : {0.0, 5.0, 20.0}) {
-      EXPECT_EQ(model_.GetMaxOverlappingImages(num, angle),
-                colmap_model_.GetMaxOverlappingImages(num, angle))
-          << num << " images, " << angle << " degrees";
-    }
-  }
-}
-
 // What ReadStereoProblems made of mvs::Model before StereoModel: per
 // reference, the images of a sufficient angle, most shared points first,
 // ties by index.
