@@ -12,14 +12,20 @@ namespace colmap {
 namespace mvs {
 namespace dvp {
 
+// How the patches of a pixel of this pass sample the reference image.
+DVP_HD PatchSampling ReferenceSampling(const PassContext& ctx) {
+  return MakePatchSampling(ctx.ref, ctx.params.sigma_color, ctx.params.sigma_spatial,
+                           PatchLabels(ctx));
+}
+
 // Cost of a plane in one view with a regular (non-deformable) patch.
-DVP_HD float RegularViewCost(const PassContext& ctx, const RefPatch& patch, int j,
-                             const Plane& plane, float u, float v) {
+DVP_HD float RegularViewCost(const PassContext& ctx, const PatchSampling& sampling,
+                             const RefPatch& patch, int j, const Plane& plane, float u, float v) {
   const float c = PlaneOffset(ctx.K, plane, u, v);
   if (!(c > 0)) return kMaxCost;
   const SourceView& view = ctx.views[j];
   const Homography H = PlaneHomography(ctx.K, view.K, view.src_from_ref, plane.n, c);
-  return PatchCost(patch, view.image, H);
+  return PatchCost(sampling, patch, view.image, H);
 }
 
 // APD-style reliability: sweep the depth along the epipolar line of the
@@ -34,9 +40,9 @@ DVP_HD bool ClassifyReliable(const PassContext& ctx, int x, int y) {
   const Plane plane = ctx.state.planes[idx];
   const uint32_t mask = ctx.state.view_masks[idx];
   if (!(plane.depth > 0) || mask == 0) return false;
+  const PatchSampling sampling = ReferenceSampling(ctx);
   RefPatch patch;
-  GatherRefPatch(ctx.ref, x, y, p.patch_radius, p.patch_step, p.sigma_color, p.sigma_spatial,
-                 &patch, PatchLabels(ctx), LabelAt(ctx, x, y));
+  GatherRefPatch(sampling, x, y, p.patch_radius, p.patch_step, &patch, LabelAt(ctx, x, y));
   if (!patch.valid) return false;
   const float u = static_cast<float>(x), v = static_cast<float>(y);
 
@@ -75,7 +81,7 @@ DVP_HD bool ClassifyReliable(const PassContext& ctx, int x, int y) {
     int num = 0;
     for (int j = 0; j < ctx.num_views; ++j) {
       if (!((mask >> j) & 1u)) continue;
-      sum += RegularViewCost(ctx, patch, j, h, u, v);
+      sum += RegularViewCost(ctx, sampling, patch, j, h, u, v);
       ++num;
     }
     const float cost = num > 0 ? sum / num : kMaxCost;

@@ -94,7 +94,7 @@ TEST(EpipolarDepthIntervals, OrderStatisticsAcrossViews) {
 // view 0 sits behind a near occluder that hides the left half of what the
 // reference sees. Round-trip reprojection restores exactly the pixels that
 // the source really sees.
-TEST(RestoreVisibility, RestoresVisiblePixelsOnly) {
+TEST(RestoresView, RestoresVisiblePixelsOnly) {
   const int w = 80, h = 60;
   const Intrinsics K = testing::TestIntrinsics(w, h);
   std::vector<SourceView> views(1);
@@ -118,10 +118,7 @@ TEST(RestoreVisibility, RestoresVisiblePixelsOnly) {
     const Vec3 X = 4.0f * PixelRay(K, static_cast<float>(x), static_cast<float>(y));
     if (!ProjectPoint(K, Apply(views[0].src_from_ref, X), &su, &sv) || su < 0 || su > w - 1) continue;
     const bool truly_visible = static_cast<int>(su + 0.5f) >= 40;
-    float weights[kMaxSourceViews] = {0};
-    uint32_t mask = 0;
-    RestoreVisibility(ctx, x, y, 4.0f, weights, &mask);
-    const bool restored = mask & 1u;
+    const bool restored = RestoresView(ctx, x, y, 4.0f, 0);
     if (truly_visible) {
       ++visible;
       restored_visible += restored;
@@ -129,7 +126,6 @@ TEST(RestoreVisibility, RestoresVisiblePixelsOnly) {
       ++occluded;
       restored_occluded += restored;
     }
-    EXPECT_EQ(restored, weights[0] > 0);
   }
   ASSERT_GT(visible, 5);
   ASSERT_GT(occluded, 5);
@@ -162,9 +158,10 @@ TEST(ViewCost, DropsAnchorsInvisibleInTheView) {
   ctx.num_views = 2;
   PatchSet ps;
   ps.deformable = true;
-  GatherRefPatch(ctx.ref, 48, 36, 5, 5, 0.2f, 5.0f, &ps.centre);
-  GatherRefPatch(ctx.ref, 20, 36, 5, 2, 0.2f, 5.0f, &ps.anchors[0]);
-  GatherRefPatch(ctx.ref, 70, 36, 5, 2, 0.2f, 5.0f, &ps.anchors[1]);
+  ps.sampling = MakePatchSampling(ctx.ref, 0.2f, 5.0f);
+  GatherRefPatch(ps.sampling, 48, 36, 5, 5, &ps.centre);
+  GatherRefPatch(ps.sampling, 20, 36, 5, 2, &ps.anchors[0]);
+  GatherRefPatch(ps.sampling, 70, 36, 5, 2, &ps.anchors[1]);
   ps.num_anchors = 2;
   Plane truth;
   truth.depth = 2.0f;
@@ -204,12 +201,13 @@ TEST(ViewCost, AnchorWarpedOutOfTheSourceImage) {
       PlaneHomography(K, K, view.src_from_ref, truth.n, PlaneOffset(K, truth, 60, 36));
   PatchSet ps;
   ps.deformable = true;
-  GatherRefPatch(ctx.ref, 60, 36, 5, 5, 0.2f, 5.0f, &ps.centre);
-  GatherRefPatch(ctx.ref, 70, 36, 5, 2, 0.2f, 5.0f, &ps.anchors[0]);
-  GatherRefPatch(ctx.ref, 8, 36, 5, 2, 0.2f, 5.0f, &ps.anchors[1]);
+  ps.sampling = MakePatchSampling(ctx.ref, 0.2f, 5.0f);
+  GatherRefPatch(ps.sampling, 60, 36, 5, 5, &ps.centre);
+  GatherRefPatch(ps.sampling, 70, 36, 5, 2, &ps.anchors[0]);
+  GatherRefPatch(ps.sampling, 8, 36, 5, 2, &ps.anchors[1]);
   ASSERT_TRUE(PatchInsideSource(ps.anchors[0], view.image, H));
   ASSERT_FALSE(PatchInsideSource(ps.anchors[1], view.image, H));
-  ASSERT_EQ(PatchCost(ps.anchors[1], view.image, H), kMaxCost);
+  ASSERT_EQ(PatchCost(ps.sampling, ps.anchors[1], view.image, H), kMaxCost);
   ps.anchor_masks[0] = ps.anchor_masks[1] = ~0u;  // as with S'' switched off
   ps.num_anchors = 1;
   const float inside_only = ViewCost(ctx, ps, 0, truth, 60, 36);

@@ -14,6 +14,8 @@
 // neighbouring threads' patches share.
 #pragma once
 
+#include <cstdint>
+
 #include "colmap/mvs/dvp/kernel/pixel_math.h"
 
 namespace colmap {
@@ -26,60 +28,72 @@ constexpr float kMaxCost = 2.0f;
 // Below this weighted variance a patch carries no texture: its NCC is noise.
 constexpr float kMinVariance = 1e-5f;
 
-struct RefPatch {
-  ImageView ref;  // the image the samples are read from
-  int n1 = 0;     // samples per row (and per column)
-  int step = 1;   // pixels between samples
-  int x = 0, y = 0;  // patch centre (integer pixel)
-  float centre = 0;  // intensity at the centre, for the colour weight
+// What every patch of one pixel update shares: the image the samples are
+// read from, the bilateral weights' constants, and the homogeneous-area
+// labels (nullptr: none). Kept once per pixel, not once per patch: a
+// deformable pixel holds nine patches in the update kernel's stack frame.
+struct PatchSampling {
+  ImageView ref;
   float inv_2sc2 = 0, inv_2ss2 = 0;
-  float sum_w = 0;
-  float mean = 0;
-  float var = 0;
+  const float* labels = nullptr;
+};
+
+DVP_HD PatchSampling MakePatchSampling(const ImageView& ref, float sigma_color,
+                                       float sigma_spatial, const float* labels = nullptr) {
+  PatchSampling s;
+  s.ref = ref;
+  s.inv_2sc2 = 1.0f / (2.0f * sigma_color * sigma_color);
+  s.inv_2ss2 = 1.0f / (2.0f * sigma_spatial * sigma_spatial);
+  s.labels = labels;
+  return s;
+}
+
+struct RefPatch {
+  int x = 0, y = 0;  // patch centre (integer pixel)
+  int16_t n1 = 0;    // samples per row (and per column)
+  int16_t step = 1;  // pixels between samples
   bool valid = false;  // false: textureless or outside the image
   // Area-aware patches: with labels, samples of another homogeneous area
   // (label >= 0 and != label) weigh nothing, so a plain pixel beside an
   // occluding edge does not borrow the foreground's texture.
-  const float* labels = nullptr;
   float label = -1.0f;
+  float centre = 0;  // intensity at the centre, for the colour weight
+  float sum_w = 0;
+  float mean = 0;
+  float var = 0;
 };
 
 // Bilateral weight of the reference sample at offset (ox, oy) with
 // intensity r; 0 outside the reference image. Gather and cost both call it,
 // so the weights PatchCost recomputes are exactly the ones summed here.
-DVP_HD float RefSample(const RefPatch& patch, int ox, int oy, float* r) {
+DVP_HD float RefSample(const PatchSampling& s, const RefPatch& patch, int ox, int oy, float* r) {
   const int px = patch.x + ox, py = patch.y + oy;
-  if (px < 0 || py < 0 || px >= patch.ref.width || py >= patch.ref.height) return 0.0f;
-  if (patch.labels != nullptr && patch.label >= 0) {
-    const float l = patch.labels[py * patch.ref.width + px];
+  if (px < 0 || py < 0 || px >= s.ref.width || py >= s.ref.height) return 0.0f;
+  if (s.labels != nullptr && patch.label >= 0) {
+    const float l = s.labels[py * s.ref.width + px];
     if (l >= 0 && l != patch.label) return 0.0f;
   }
-  *r = At(patch.ref, px, py);
+  *r = At(s.ref, px, py);
   const float dc = *r - patch.centre;
-  return expf(-dc * dc * patch.inv_2sc2 - static_cast<float>(ox * ox + oy * oy) * patch.inv_2ss2);
+  return expf(-dc * dc * s.inv_2sc2 - static_cast<float>(ox * ox + oy * oy) * s.inv_2ss2);
 }
 
-// Prepares the patch centred at integer pixel (x, y); with `labels`, only
-// samples of area `label` (and of no area) count.
-DVP_HD void GatherRefPatch(const ImageView& ref, int x, int y, int radius, int step,
-                           float sigma_color, float sigma_spatial, RefPatch* patch,
-                           const float* labels = nullptr, float label = -1.0f) {
+// Prepares the patch centred at integer pixel (x, y); with the sampling's
+// labels, only samples of area `label` (and of no area) count.
+DVP_HD void GatherRefPatch(const PatchSampling& s, int x, int y, int radius, int step,
+                           RefPatch* patch, float label = -1.0f) {
   const int k_max = radius / step;
-  patch->ref = ref;
-  patch->labels = labels;
   patch->label = label;
-  patch->n1 = 2 * k_max + 1;
-  patch->step = step;
+  patch->n1 = static_cast<int16_t>(2 * k_max + 1);
+  patch->step = static_cast<int16_t>(step);
   patch->x = x;
   patch->y = y;
   patch->valid = false;
-  if (x < 0 || y < 0 || x >= ref.width || y >= ref.height ||
+  if (x < 0 || y < 0 || x >= s.ref.width || y >= s.ref.height ||
       patch->n1 * patch->n1 > kMaxPatchSamples) {
     return;
   }
-  patch->centre = At(ref, x, y);
-  patch->inv_2sc2 = 1.0f / (2.0f * sigma_color * sigma_color);
-  patch->inv_2ss2 = 1.0f / (2.0f * sigma_spatial * sigma_spatial);
+  patch->centre = At(s.ref, x, y);
   float sw = 0, swr = 0, swrr = 0;
   int num = 0;
   for (int iy = 0; iy < patch->n1; ++iy) {
@@ -87,7 +101,7 @@ DVP_HD void GatherRefPatch(const ImageView& ref, int x, int y, int radius, int s
     for (int ix = 0; ix < patch->n1; ++ix) {
       const int ox = (ix - k_max) * step;
       float r = 0;
-      const float w = RefSample(*patch, ox, oy, &r);
+      const float w = RefSample(s, *patch, ox, oy, &r);
       if (w <= 0) continue;
       sw += w;
       swr += w * r;
@@ -123,7 +137,8 @@ DVP_HD bool PatchInsideSource(const RefPatch& patch, const ImageView& src, const
 
 // 1 - NCC of the reference patch against the source image, warped by H.
 // Returns kMaxCost when the patch has no texture or leaves the source image.
-DVP_HD float PatchCost(const RefPatch& patch, const ImageView& src, const Homography& H) {
+DVP_HD float PatchCost(const PatchSampling& sampling, const RefPatch& patch, const ImageView& src,
+                       const Homography& H) {
   if (!patch.valid) return kMaxCost;
   const int k_max = patch.n1 / 2;
   float sws = 0, swss = 0, swrs = 0;
@@ -133,7 +148,7 @@ DVP_HD float PatchCost(const RefPatch& patch, const ImageView& src, const Homogr
     for (int ix = 0; ix < patch.n1; ++ix) {
       const int ox = (ix - k_max) * patch.step;
       float r = 0;
-      const float w = RefSample(patch, ox, oy, &r);
+      const float w = RefSample(sampling, patch, ox, oy, &r);
       if (w <= 0) continue;
       const float u = static_cast<float>(patch.x + ox);
       float su, sv, s;

@@ -24,13 +24,14 @@ class MatchingCostTest : public ::testing::Test {
     src = RenderPlane(plane, K, src_from_ref, 96, 72);
   }
   float Cost(float depth, int step) const {
+    const PatchSampling sampling = MakePatchSampling(ImageView{ref.data.data(), 96, 72}, 0.2f, 5.0f);
     RefPatch patch;
-    GatherRefPatch(ImageView{ref.data.data(), 96, 72}, 48, 36, 5, step, 0.2f, 5.0f, &patch);
+    GatherRefPatch(sampling, 48, 36, 5, step, &patch);
     Plane p;
     p.depth = depth;
     const Homography H =
         PlaneHomography(K, K, src_from_ref, p.n, PlaneOffset(K, p, 48, 36));
-    return PatchCost(patch, ImageView{src.data.data(), 96, 72}, H);
+    return PatchCost(sampling, patch, ImageView{src.data.data(), 96, 72}, H);
   }
   TexturedPlane plane;
   Intrinsics K;
@@ -59,10 +60,11 @@ TEST_F(MatchingCostTest, PatchLeavingTheSourceImageHasMaximalCost) {
 TEST(GatherRefPatch, SamplesEveryOtherRowAndColumn) {
   std::vector<float> data(21 * 21);
   for (size_t i = 0; i < data.size(); ++i) data[i] = static_cast<float>(i % 7) / 7.0f;
+  const PatchSampling sampling = MakePatchSampling(ImageView{data.data(), 21, 21}, 0.2f, 5.0f);
   RefPatch patch;
-  GatherRefPatch(ImageView{data.data(), 21, 21}, 10, 10, 5, 2, 0.2f, 5.0f, &patch);
+  GatherRefPatch(sampling, 10, 10, 5, 2, &patch);
   EXPECT_EQ(patch.n1, 5);  // offsets -4, -2, 0, 2, 4
-  GatherRefPatch(ImageView{data.data(), 21, 21}, 10, 10, 5, 5, 0.2f, 5.0f, &patch);
+  GatherRefPatch(sampling, 10, 10, 5, 5, &patch);
   EXPECT_EQ(patch.n1, 3);  // offsets -5, 0, 5
   EXPECT_TRUE(patch.valid);
 }
@@ -80,16 +82,17 @@ TEST(GatherRefPatch, LabelsConfineThePatchToItsArea) {
     }
   const ImageView ref{data.data(), w, h};
   RefPatch patch;
-  GatherRefPatch(ref, 9, 10, 5, 2, 0.2f, 5.0f, &patch);
+  GatherRefPatch(MakePatchSampling(ref, 0.2f, 5.0f), 9, 10, 5, 2, &patch);
   EXPECT_TRUE(patch.valid);  // borrows the texture across the edge
-  GatherRefPatch(ref, 9, 10, 5, 2, 0.2f, 5.0f, &patch, labels.data(), 0.0f);
+  const PatchSampling confined = MakePatchSampling(ref, 0.2f, 5.0f, labels.data());
+  GatherRefPatch(confined, 9, 10, 5, 2, &patch, 0.0f);
   EXPECT_FALSE(patch.valid);
   // The textured side's boundary column as no area: it counts again.
   for (int y = 0; y < h; ++y) labels[y * w + 7] = -1.0f;
-  GatherRefPatch(ref, 9, 10, 5, 2, 0.2f, 5.0f, &patch, labels.data(), 0.0f);
+  GatherRefPatch(confined, 9, 10, 5, 2, &patch, 0.0f);
   EXPECT_TRUE(patch.valid);
   // A boundary pixel (label -1) is confined to nothing.
-  GatherRefPatch(ref, 9, 10, 5, 2, 0.2f, 5.0f, &patch, labels.data(), -1.0f);
+  GatherRefPatch(confined, 9, 10, 5, 2, &patch, -1.0f);
   EXPECT_TRUE(patch.valid);
 }
 

@@ -19,6 +19,7 @@ namespace dvp {
 // The reference patches of one pixel: the regular patch, or for a deformable
 // (unreliable) pixel the centre patch B_p and the anchor sub-patches B_s.
 struct PatchSet {
+  PatchSampling sampling;
   RefPatch centre;
   RefPatch anchors[kNumAnchors];
   uint32_t anchor_masks[kNumAnchors];  // views each anchor is visible in
@@ -47,21 +48,22 @@ DVP_HD void GatherPatchSet(const PassContext& ctx, int x, int y, const Plane& cu
   const KernelParams& p = ctx.params;
   const int idx = PixelIndex(ctx, x, y);
   const int num_anchors = p.use_anchors ? ctx.state.num_anchors[idx] : 0;
+  ps->sampling = ReferenceSampling(ctx);
   ps->deformable = IsDeformable(p, ctx.state.reliable[idx], num_anchors);
   if (!ps->deformable) {
     ps->num_anchors = 0;
-    GatherRefPatch(ctx.ref, x, y, p.patch_radius, p.patch_step, p.sigma_color, p.sigma_spatial,
-                   &ps->centre, PatchLabels(ctx), LabelAt(ctx, x, y));
+    GatherRefPatch(ps->sampling, x, y, p.patch_radius, p.patch_step, &ps->centre,
+                   LabelAt(ctx, x, y));
     return;
   }
-  GatherRefPatch(ctx.ref, x, y, p.patch_radius, p.centre_patch_step, p.sigma_color,
-                 p.sigma_spatial, &ps->centre, PatchLabels(ctx), LabelAt(ctx, x, y));
+  GatherRefPatch(ps->sampling, x, y, p.patch_radius, p.centre_patch_step, &ps->centre,
+                 LabelAt(ctx, x, y));
   const int16_t* anchors = ctx.state.anchors + 2 * kNumAnchors * idx;
   ps->num_anchors = 0;
   for (int a = 0; a < num_anchors; ++a) {
     RefPatch& patch = ps->anchors[ps->num_anchors];
-    GatherRefPatch(ctx.ref, anchors[2 * a], anchors[2 * a + 1], p.patch_radius,
-                   p.anchor_patch_step, p.sigma_color, p.sigma_spatial, &patch);
+    GatherRefPatch(ps->sampling, anchors[2 * a], anchors[2 * a + 1], p.patch_radius,
+                   p.anchor_patch_step, &patch);
     if (patch.valid) {
       ps->anchor_masks[ps->num_anchors] =
           p.visibility_aware_anchors ? ctx.state.anchor_masks[kNumAnchors * idx + a] : ~0u;
@@ -70,8 +72,8 @@ DVP_HD void GatherPatchSet(const PassContext& ctx, int x, int y, const Plane& cu
   }
   if (ps->num_anchors == 0) {
     ps->deformable = false;
-    GatherRefPatch(ctx.ref, x, y, p.patch_radius, p.patch_step, p.sigma_color, p.sigma_spatial,
-                   &ps->centre, PatchLabels(ctx), LabelAt(ctx, x, y));
+    GatherRefPatch(ps->sampling, x, y, p.patch_radius, p.patch_step, &ps->centre,
+                   LabelAt(ctx, x, y));
     return;
   }
   if (p.anchor_outside_source == kAnchorOutsideSkipByCurrent) {
@@ -95,7 +97,7 @@ DVP_HD float ViewCost(const PassContext& ctx, const PatchSet& ps, int j, const P
   float cost = kMaxCost;
   if (c > 0) {
     const Homography H = PlaneHomography(ctx.K, view.K, view.src_from_ref, plane.n, c);
-    cost = PatchCost(ps.centre, view.image, H);
+    cost = PatchCost(ps.sampling, ps.centre, view.image, H);
     if (ps.deformable) {
       float sum = 0;
       int num = 0;
@@ -105,7 +107,7 @@ DVP_HD float ViewCost(const PassContext& ctx, const PatchSet& ps, int j, const P
             !PatchInsideSource(ps.anchors[a], view.image, H)) {
           continue;
         }
-        sum += PatchCost(ps.anchors[a], view.image, H);
+        sum += PatchCost(ps.sampling, ps.anchors[a], view.image, H);
         ++num;
       }
       if (num > 0) cost = p.lambda * cost + (1.0f - p.lambda) * sum / num;
@@ -207,26 +209,17 @@ DVP_HD int PropagationCandidates(const PassContext& ctx, int x, int y, Plane* ou
 }
 
 // Visibility map restoration: a view that view selection judged invisible
-// (w_ij = 0) is visible after all when p, projected into it with its depth
-// and back with the source's depth there, returns within epsilon pixels. It
-// then gets the weight of a view that matches at the good-cost threshold.
-DVP_HD void RestoreVisibility(const PassContext& ctx, int x, int y, float depth, float* weights,
-                              uint32_t* mask) {
-  const KernelParams& p = ctx.params;
-  const float good = GoodCostThreshold(p);
-  const float restored_weight = expf(-good * good / 0.32f);
-  for (int j = 0; j < ctx.num_views; ++j) {
-    if (((*mask >> j) & 1u) || ctx.views[j].depth.data == nullptr) continue;
-    const SourceView& view = ctx.views[j];
-    float src_depth, projected_depth;
-    const float err = ReprojectionError(ctx.K, view.K, view.src_from_ref, view.ref_from_src,
-                                        view.depth, static_cast<float>(x), static_cast<float>(y),
-                                        depth, &src_depth, &projected_depth);
-    if (err >= 0 && err <= p.restoration_max_error) {
-      weights[j] = restored_weight;
-      *mask |= 1u << j;
-    }
-  }
+// (w_ij = 0) is visible after all when p, projected into source j with its
+// depth and back with the source's depth there, returns within epsilon
+// pixels. It then gets RestoredViewWeight (view_selection.h).
+DVP_HD bool RestoresView(const PassContext& ctx, int x, int y, float depth, int j) {
+  const SourceView& view = ctx.views[j];
+  if (view.depth.data == nullptr) return false;
+  float src_depth, projected_depth;
+  const float err = ReprojectionError(ctx.K, view.K, view.src_from_ref, view.ref_from_src,
+                                      view.depth, static_cast<float>(x), static_cast<float>(y),
+                                      depth, &src_depth, &projected_depth);
+  return err >= 0 && err <= ctx.params.restoration_max_error;
 }
 
 // Initial cost of the current (random or given) plane: mean over the best
@@ -389,36 +382,42 @@ DVP_HD void UpdatePixel(const PassContext& ctx, int x, int y) {
   int first_candidate, last_candidate;
   const int num_hyps = GatherHypotheses(ctx, x, y, prior, hyps, &first_candidate, &last_candidate);
 
-  CostMatrix costs;
-  for (int h = 0; h < num_hyps; ++h) {
-    for (int j = 0; j < ctx.num_views; ++j) costs.Set(h, j, ViewCost(ctx, ps, j, hyps[h], u, v));
+  // Views one at a time: every hypothesis's cost in view j, then view j's
+  // weight (ViewAggregation says why no cost matrix is kept).
+  ViewAggregation selection;
+  selection.Begin(num_hyps, first_candidate, last_candidate);
+  const uint32_t prev_mask = ctx.state.view_masks[idx];
+  const float restored_weight = RestoredViewWeight(p);
+  for (int j = 0; j < ctx.num_views; ++j) {
+    float view_costs[kMaxHypotheses];
+    for (int h = 0; h < num_hyps; ++h) {
+      view_costs[h] = RoundCost(ViewCost(ctx, ps, j, hyps[h], u, v));
+    }
+    const float w = SelectionWeight(view_costs, selection.first, selection.last, j, prev_mask, p);
+    const bool restored =
+        !(w > 0) && p.visibility_restoration && RestoresView(ctx, x, y, hyps[0].depth, j);
+    selection.AddView(j, view_costs, w, restored ? restored_weight : 0.0f);
   }
-
-  float weights[kMaxSourceViews];
-  uint32_t mask;
-  SelectViews(costs, first_candidate < last_candidate ? first_candidate : 0,
-              first_candidate < last_candidate ? last_candidate : 1, ctx.num_views,
-              ctx.state.view_masks[idx], p, weights, &mask);
-  if (p.visibility_restoration) RestoreVisibility(ctx, x, y, hyps[0].depth, weights, &mask);
+  selection.Finish();
 
   // Hypotheses compete on cost plus the prior's penalty; the pixel keeps
   // its photometric cost (the filter and the anchor search read it).
   BestPlane best;
   best.plane = hyps[0];
-  best.cost = AggregateCost(costs, 0, weights, ctx.num_views);
+  best.cost = selection.Cost(0);
   best.score = best.cost + PriorPenalty(p, prior, hyps[0]);
   for (int h = 1; h < num_hyps; ++h) {
-    const float cost = AggregateCost(costs, h, weights, ctx.num_views);
+    const float cost = selection.Cost(h);
     const float score = cost + PriorPenalty(p, prior, hyps[h]);
     if (score < best.score) {
       best = BestPlane{hyps[h], cost, score};
     }
   }
-  RefineBest(ctx, ps, x, y, mask, weights, prior, &rng, &best);
+  RefineBest(ctx, ps, x, y, selection.mask, selection.weights, prior, &rng, &best);
 
   ctx.state.planes[idx] = best.plane;
   ctx.state.costs[idx] = best.cost;
-  ctx.state.view_masks[idx] = mask;
+  ctx.state.view_masks[idx] = selection.mask;
 }
 
 // Final filter: the depth of pixel (x, y) to write, 0 where it is rejected
