@@ -49,12 +49,17 @@ struct PassResult {
   std::vector<uint8_t> reliable;
   std::vector<uint8_t> num_anchors;  // anchors kept (S' or S) per pixel
   std::vector<Plane> anchor_planes;  // depth <= 0: none
+  // Device memory the pass's buffers took (0 on the CPU backend).
+  size_t device_bytes = 0;
 };
 
 class Backend {
  public:
   virtual ~Backend() = default;
   virtual std::string Name() const = 0;
+  // One line for the log: the device, and on a GPU the memory that does not
+  // depend on the problem (what the kernels' stack frames reserve).
+  virtual std::string Describe() const { return Name(); }
   virtual PassResult RunPass(const PassProblem& problem) = 0;
 };
 

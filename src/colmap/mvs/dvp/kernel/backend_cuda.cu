@@ -3,6 +3,7 @@
 // pixel. Device-only tuning belongs here, behind the shared core.
 #include <cuda_runtime.h>
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -55,6 +56,7 @@ class DeviceBuffer {
     Upload(host.data(), size_);
   }
   T* get() const { return ptr_; }
+  size_t bytes() const { return ptr_ == nullptr ? 0 : sizeof(T) * (size_ > 0 ? size_ : 1); }
 
  private:
   T* ptr_ = nullptr;
@@ -214,7 +216,18 @@ class CudaExecutor {
     result.reliable = DownloadAll(reliable_);
     result.num_anchors = DownloadAll(num_anchors_);
     result.anchor_planes = DownloadAll(anchor_planes_);
+    result.device_bytes = DeviceBytes();
     return result;
+  }
+
+  size_t DeviceBytes() const {
+    size_t bytes = ref_.bytes() + planes_.bytes() + costs_.bytes() + masks_.bytes() +
+                   reliable_.bytes() + anchors_.bytes() + anchor_masks_.bytes() +
+                   num_anchors_.bytes() + anchor_planes_.bytes() + depth_.bytes() +
+                   labels_.bytes() + area_planes_.bytes() + views_.bytes();
+    for (const auto& b : src_images_) bytes += b ? b->bytes() : 0;
+    for (const auto& b : src_depths_) bytes += b ? b->bytes() : 0;
+    return bytes;
   }
 
   // One value per pixel of the reference image, copied to the host.
@@ -264,6 +277,7 @@ class CudaBackend : public Backend {
     Check(cudaSetDevice(gpu_index_), "cudaSetDevice");
   }
   std::string Name() const override { return "cuda:" + std::to_string(gpu_index_); }
+  std::string Describe() const override;
   PassResult RunPass(const PassProblem& problem) override {
     Check(cudaSetDevice(gpu_index_), "cudaSetDevice");
     try {
@@ -284,6 +298,31 @@ class CudaBackend : public Backend {
  private:
   int gpu_index_;
 };
+
+// The GPU reserves local memory for the largest stack frame of any kernel
+// launched, times every thread the device could hold resident, and keeps
+// it while the process lives: memory that does not shrink with the image.
+std::string CudaBackend::Describe() const {
+  cudaDeviceProp prop;
+  Check(cudaGetDeviceProperties(&prop, gpu_index_), "cudaGetDeviceProperties");
+  size_t frame = 0;
+  for (const void* kernel : {reinterpret_cast<const void*>(&InitKernel),
+                             reinterpret_cast<const void*>(&ClassifyKernel),
+                             reinterpret_cast<const void*>(&AnchorKernel),
+                             reinterpret_cast<const void*>(&UpdateKernel),
+                             reinterpret_cast<const void*>(&FilterKernel)}) {
+    cudaFuncAttributes attr;
+    Check(cudaFuncGetAttributes(&attr, kernel), "cudaFuncGetAttributes");
+    frame = std::max(frame, attr.localSizeBytes);
+  }
+  const size_t threads =
+      static_cast<size_t>(prop.multiProcessorCount) * prop.maxThreadsPerMultiProcessor;
+  std::ostringstream out;
+  out << Name() << " (" << prop.name << "): largest kernel stack frame " << frame
+      << " bytes, " << (frame * threads) / (1024 * 1024) << " MiB of local memory for "
+      << threads << " resident threads";
+  return out.str();
+}
 
 }  // namespace
 

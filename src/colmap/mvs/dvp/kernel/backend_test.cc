@@ -128,6 +128,13 @@ TEST(CudaBackend, AgreesWithTheCpuBackend) {
   std::printf("CPU/GPU depth agreement within 1%%: %.2f%% of pixels\n", 100 * fraction);
   EXPECT_GT(fraction, 0.9);
   EXPECT_GT(scene.FractionCorrect(gpu.planes), 0.9);
+  // The memory accounting: every per-pixel buffer is counted (a plane alone
+  // is 16 bytes a pixel), and the CPU backend uses none.
+  EXPECT_GT(gpu.device_bytes, 16 * gpu.planes.size());
+  EXPECT_EQ(cpu.device_bytes, 0u);
+  const std::string description = CreateCudaBackend(0)->Describe();
+  std::printf("%s\n", description.c_str());
+  EXPECT_NE(description.find("stack frame"), std::string::npos);
 }
 
 }  // namespace

@@ -171,6 +171,7 @@ void DvpPatchMatchController::CreateWorkers() {
   THROW_CHECK(!backends_.empty());
   for (const auto& b : backends_) {
     summary_.backend += (summary_.backend.empty() ? "" : ",") + b->Name();
+    LOG(INFO) << "Worker " << b->Describe();
   }
 }
 
@@ -582,13 +583,17 @@ void DvpPatchMatchController::LogPass(size_t worker, size_t problem_idx, const P
   const HostImage& gray = ref.scales[pass.scale].gray;
   std::lock_guard<std::mutex> lock(log_mutex_);
   const double n = static_cast<double>(result.planes.size());
+  const std::string device_memory =
+      result.device_bytes > 0
+          ? StringPrintf(", %.1f MiB on the device", result.device_bytes / (1024.0 * 1024.0))
+          : "";
   LOG(INFO) << StringPrintf(
       "[scale %d/%d, %s] %s (%dx%d, %d sources) on %s: %.2f s, %.0f%% reliable, "
-      "%.0f%% deformable, %.0f%% kept",
+      "%.0f%% deformable, %.0f%% kept%s",
       num_scales_ - pass.scale, num_scales_, pass.name, ref.name.c_str(), gray.width,
       gray.height, static_cast<int>(problem.src_image_idxs.size()),
       backends_[worker]->Name().c_str(), seconds, 100.0 * num_reliable / n,
-      100.0 * num_deformable / n, 100.0 * num_valid / n);
+      100.0 * num_deformable / n, 100.0 * num_valid / n, device_memory.c_str());
 }
 
 DvpRunSummary RunDvpPatchMatch(const DvpPatchMatchOptions& options,
