@@ -35,7 +35,29 @@ std::pair<float, float> DepthRange(std::vector<float>* depths) {
   return range;
 }
 
+// The inverted index of the tracks (the points of each image) is built for
+// a block of images at a time, holding at most this share of the
+// observations. The whole index would add 4 bytes per observation to the
+// run's peak memory, which grows with the number of images; each block
+// costs one more scan of the tracks.
+constexpr size_t kInvertedIndexBlocks = 8;
+
+// Images [first, end) of the next block after `first`: as many as keep the
+// block's observations within `max_observations` (one image at least).
+size_t BlockEnd(const std::vector<size_t>& begin, size_t first, size_t max_observations) {
+  size_t end = first + 1;
+  while (end + 1 < begin.size() && begin[end + 1] - begin[first] <= max_observations) ++end;
+  return end;
+}
+
 }  // namespace
+
+// Scratch arrays of the overlap computation, one entry per image.
+struct StereoModel::OverlapScratch {
+  std::vector<Eigen::Vector3d> proj_centers;
+  std::vector<int> num_pairs;      // shared points with the current image
+  std::vector<size_t> angle_end;   // where each image's angles end
+};
 
 StereoModel::StereoModel(const CompactSparseModel& model, const std::string& images_dir) {
   images_.reserve(model.views.size());
@@ -84,10 +106,10 @@ void StereoModel::Downsize(int max_size) {
   for (Image& image : images_) image.Downsize(max_size, max_size);
 }
 
-// One image at a time: its points through an inverted index of the tracks,
-// its depths and, per overlapping image, the triangulation angles of their
-// shared points, which are reduced to their percentile and dropped before
-// the next image. The float and double math is mvs::Model's, expression for
+// One image at a time: its points through the inverted index, its depths
+// and, per overlapping image, the triangulation angles of their shared
+// points, which are reduced to their percentile and dropped before the next
+// image. The float and double math is mvs::Model's, expression for
 // expression; the order in which points come differs, which neither a sort
 // nor a percentile (an order statistic) sees.
 void StereoModel::ComputeFromPoints(const CompactSparseModel& points) {
@@ -100,71 +122,84 @@ void StereoModel::ComputeFromPoints(const CompactSparseModel& points) {
   std::vector<size_t> begin(num_images + 1, 0);
   for (const int v : points.track_views) ++begin[v + 1];
   std::partial_sum(begin.begin(), begin.end(), begin.begin());
-  std::vector<uint32_t> points_of_image(points.track_views.size());
-  {
-    std::vector<size_t> next(begin.begin(), begin.end() - 1);
-    for (size_t p = 0; p < num_points; ++p) {
-      for (size_t e = points.track_begin[p]; e < points.track_begin[p + 1]; ++e) {
-        points_of_image[next[points.track_views[e]]++] = static_cast<uint32_t>(p);
-      }
-    }
-  }
-  std::vector<Eigen::Vector3d> proj_centers(num_images);
+  OverlapScratch scratch;
+  scratch.proj_centers.resize(num_images);
   for (size_t i = 0; i < num_images; ++i) {
     Eigen::Vector3f C;
     ComputeProjectionCenter(images_[i].GetR(), images_[i].GetT(), C.data());
-    proj_centers[i] = C.cast<double>();
+    scratch.proj_centers[i] = C.cast<double>();
   }
-
+  scratch.num_pairs.assign(num_images, 0);
+  scratch.angle_end.assign(num_images, 0);
   depth_ranges_.assign(num_images, {-1.0f, -1.0f});
   overlaps_.assign(num_images, {});
-  std::vector<float> depths, angles, pair_angles;
-  std::vector<int> num_pairs(num_images, 0);
-  std::vector<size_t> angle_end(num_images, 0);
-  std::vector<int> overlapping;
-  for (size_t r = 0; r < num_images; ++r) {
-    const Image& image = images_[r];
-    depths.clear();
-    overlapping.clear();
-    for (size_t k = begin[r]; k < begin[r + 1]; ++k) {
-      const size_t p = points_of_image[k];
-      const Eigen::Vector3f X(points.xyz[3 * p], points.xyz[3 * p + 1], points.xyz[3 * p + 2]);
-      const float depth =
-          Eigen::Map<const Eigen::Vector3f>(&image.GetR()[6]).dot(X) + image.GetT()[2];
-      if (depth > 0) depths.push_back(depth);
+  const size_t max_block = points.track_views.size() / kInvertedIndexBlocks + 1;
+  std::vector<uint32_t> points_of_block;
+  for (size_t first = 0; first < num_images;) {
+    const size_t end = BlockEnd(begin, first, max_block);
+    points_of_block.assign(begin[end] - begin[first], 0);
+    std::vector<size_t> next(begin.begin() + first, begin.begin() + end);
+    for (size_t p = 0; p < num_points; ++p) {
       for (size_t e = points.track_begin[p]; e < points.track_begin[p + 1]; ++e) {
-        const int v = points.track_views[e];
-        if (v != static_cast<int>(r) && num_pairs[v]++ == 0) overlapping.push_back(v);
+        const size_t v = static_cast<size_t>(points.track_views[e]);
+        if (v >= first && v < end) points_of_block[next[v - first]++ - begin[first]] = p;
       }
     }
-    depth_ranges_[r] = DepthRange(&depths);
+    for (size_t r = first; r < end; ++r) {
+      ComputeImage(points, r, &points_of_block[begin[r] - begin[first]], begin[r + 1] - begin[r],
+                   &scratch);
+    }
+    first = end;
+  }
+}
 
-    std::sort(overlapping.begin(), overlapping.end());
-    size_t total = 0;
-    for (const int v : overlapping) {
-      angle_end[v] = total;  // where v's angles start; advanced to their end below
-      total += num_pairs[v];
+void StereoModel::ComputeImage(const CompactSparseModel& points, size_t r,
+                               const uint32_t* points_of_image, size_t num,
+                               OverlapScratch* scratch) {
+  const Image& image = images_[r];
+  std::vector<int>& num_pairs = scratch->num_pairs;
+  std::vector<size_t>& angle_end = scratch->angle_end;
+  std::vector<float> depths;
+  std::vector<int> overlapping;
+  for (size_t k = 0; k < num; ++k) {
+    const size_t p = points_of_image[k];
+    const Eigen::Vector3f X(points.xyz[3 * p], points.xyz[3 * p + 1], points.xyz[3 * p + 2]);
+    const float depth =
+        Eigen::Map<const Eigen::Vector3f>(&image.GetR()[6]).dot(X) + image.GetT()[2];
+    if (depth > 0) depths.push_back(depth);
+    for (size_t e = points.track_begin[p]; e < points.track_begin[p + 1]; ++e) {
+      const int v = points.track_views[e];
+      if (v != static_cast<int>(r) && num_pairs[v]++ == 0) overlapping.push_back(v);
     }
-    angles.resize(total);
-    for (size_t k = begin[r]; k < begin[r + 1]; ++k) {
-      const size_t p = points_of_image[k];
-      const Eigen::Vector3d X(points.xyz[3 * p], points.xyz[3 * p + 1], points.xyz[3 * p + 2]);
-      for (size_t e = points.track_begin[p]; e < points.track_begin[p + 1]; ++e) {
-        const int v = points.track_views[e];
-        if (v == static_cast<int>(r)) continue;
-        // The angle is symmetric in the two centres, to the bit.
-        const float angle = CalculateTriangulationAngle(proj_centers[r], proj_centers[v], X);
-        angles[angle_end[v]++] = angle;
-      }
+  }
+  depth_ranges_[r] = DepthRange(&depths);
+
+  std::sort(overlapping.begin(), overlapping.end());
+  size_t total = 0;
+  for (const int v : overlapping) {
+    angle_end[v] = total;  // where v's angles start; advanced to their end below
+    total += num_pairs[v];
+  }
+  std::vector<float> angles(total);
+  for (size_t k = 0; k < num; ++k) {
+    const size_t p = points_of_image[k];
+    const Eigen::Vector3d X(points.xyz[3 * p], points.xyz[3 * p + 1], points.xyz[3 * p + 2]);
+    for (size_t e = points.track_begin[p]; e < points.track_begin[p + 1]; ++e) {
+      const int v = points.track_views[e];
+      if (v == static_cast<int>(r)) continue;
+      // The angle is symmetric in the two centres, to the bit.
+      const float angle = CalculateTriangulationAngle(scratch->proj_centers[r], scratch->proj_centers[v], X);
+      angles[angle_end[v]++] = angle;
     }
-    overlaps_[r].reserve(overlapping.size());
-    for (const int v : overlapping) {
-      pair_angles.assign(angles.begin() + (angle_end[v] - num_pairs[v]),
-                         angles.begin() + angle_end[v]);
-      overlaps_[r].push_back(
-          {v, num_pairs[v], Percentile(pair_angles, kTriangulationAnglePercentile)});
-      num_pairs[v] = 0;
-    }
+  }
+  overlaps_[r].reserve(overlapping.size());
+  std::vector<float> pair_angles;
+  for (const int v : overlapping) {
+    pair_angles.assign(angles.begin() + (angle_end[v] - num_pairs[v]),
+                       angles.begin() + angle_end[v]);
+    overlaps_[r].push_back(
+        {v, num_pairs[v], Percentile(pair_angles, kTriangulationAnglePercentile)});
+    num_pairs[v] = 0;
   }
 }
 

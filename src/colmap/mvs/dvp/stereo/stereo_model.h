@@ -63,7 +63,11 @@ class StereoModel {
  private:
   // The depth ranges and overlaps from the points and tracks of `points`
   // (its views are the images_ already read).
+  struct OverlapScratch;
   void ComputeFromPoints(const CompactSparseModel& points);
+  // Image r's depth range and overlaps from its `num` points.
+  void ComputeImage(const CompactSparseModel& points, size_t r, const uint32_t* points_of_image,
+                    size_t num, OverlapScratch* scratch);
 
   std::vector<std::string> names_;
   std::unordered_map<std::string, int> name_to_idx_;
