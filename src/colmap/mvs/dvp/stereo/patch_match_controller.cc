@@ -1,6 +1,10 @@
 // Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 #include "colmap/mvs/dvp/stereo/patch_match_controller.h"
 
+#if defined(__linux__)
+#include <malloc.h>
+#endif
+
 #include <algorithm>
 #include <chrono>
 #include <stdexcept>
@@ -27,6 +31,16 @@ constexpr int kMaxAutoScales = 8;
 // cache_size is shared by image pyramids with the prior's maps and, the
 // rest, source depths (a quarter of a pyramid's bytes per image and scale).
 constexpr double kViewCacheShare = 0.75;
+
+// Hands the heap pages that a problem freed back to the system. glibc keeps
+// them otherwise: a 200-image run held 45 MB of RSS for a live heap that
+// peaked at 12 MB (heaptrack), and the excess grew with the problems of the
+// geometric pass until the caches' bound no longer bounded the process.
+void ReturnFreedMemory() {
+#ifdef __GLIBC__
+  malloc_trim(0);
+#endif
+}
 
 size_t ViewBytes(const ViewInfo& view) {
   size_t floats = view.labels.data.size() + view.prior_depth.data.size();
@@ -438,6 +452,7 @@ void DvpPatchMatchController::RunPass(const Pass& pass) {
     const size_t i = order_[k];
     if (!selected_[i] || done_before_[i] || ResumeProblem(i, pass)) return;
     ProcessProblem(worker, i, pass);
+    ReturnFreedMemory();
   });
 }
 
