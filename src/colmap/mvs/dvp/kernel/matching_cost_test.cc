@@ -24,7 +24,8 @@ class MatchingCostTest : public ::testing::Test {
     src = RenderPlane(plane, K, src_from_ref, 96, 72);
   }
   float Cost(float depth, int step) const {
-    const PatchSampling sampling = MakePatchSampling(ImageView{ref.data.data(), 96, 72}, 0.2f, 5.0f);
+    const PatchSampling sampling =
+        MakePatchSampling(ImageView{ref.data.data(), 96, 72}, 0.2f, 5.0f);
     RefPatch patch;
     GatherRefPatch(sampling, 48, 36, 5, step, &patch);
     Plane p;

@@ -188,7 +188,8 @@ void StereoModel::ComputeImage(const CompactSparseModel& points, size_t r,
       const int v = points.track_views[e];
       if (v == static_cast<int>(r)) continue;
       // The angle is symmetric in the two centres, to the bit.
-      const float angle = CalculateTriangulationAngle(scratch->proj_centers[r], scratch->proj_centers[v], X);
+      const float angle =
+          CalculateTriangulationAngle(scratch->proj_centers[r], scratch->proj_centers[v], X);
       angles[angle_end[v]++] = angle;
     }
   }
