@@ -211,7 +211,7 @@ DVP_HD int PropagationCandidates(const PassContext& ctx, int x, int y, Plane* ou
 // Visibility map restoration: a view that view selection judged invisible
 // (w_ij = 0) is visible after all when p, projected into source j with its
 // depth and back with the source's depth there, returns within epsilon
-// pixels. It then gets RestoredViewWeight (view_selection.h).
+// pixels. It then gets ThresholdMatchWeight (view_selection.h).
 DVP_HD bool RestoresView(const PassContext& ctx, int x, int y, float depth, int j) {
   const SourceView& view = ctx.views[j];
   if (view.depth.data == nullptr) return false;
@@ -387,7 +387,7 @@ DVP_HD void UpdatePixel(const PassContext& ctx, int x, int y) {
   ViewAggregation selection;
   selection.Begin(num_hyps, first_candidate, last_candidate);
   const uint32_t prev_mask = ctx.state.view_masks[idx];
-  const float restored_weight = RestoredViewWeight(p);
+  const float restored_weight = ThresholdMatchWeight(p);
   for (int j = 0; j < ctx.num_views; ++j) {
     float view_costs[kMaxHypotheses];
     for (int h = 0; h < num_hyps; ++h) {

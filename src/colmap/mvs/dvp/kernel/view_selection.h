@@ -36,9 +36,10 @@ DVP_HD float GoodCostThreshold(const KernelParams& p) {
   return p.good_cost_base * expf(-t * t / 90.0f);
 }
 
-// The weight of a view that matches exactly at the good-cost threshold: what
-// a view gets back by visibility restoration.
-DVP_HD float RestoredViewWeight(const KernelParams& p) {
+// The weight of a view that matches exactly at the good-cost threshold: a
+// view with too few good candidates but few bad ones gets it, and so does a
+// view that visibility restoration gives back.
+DVP_HD float ThresholdMatchWeight(const KernelParams& p) {
   const float good = GoodCostThreshold(p);
   return expf(-good * good / 0.32f);
 }
@@ -65,7 +66,7 @@ DVP_HD float SelectionWeight(const float* view_costs, int first, int last, int j
   if (num_good > 2 && num_bad < 3) {
     w = sum_good / num_good;
   } else if (num_bad < 3) {
-    w = expf(-good * good / 0.32f);
+    w = ThresholdMatchWeight(p);
   }
   if (prev_mask != 0) w *= ((prev_mask >> j) & 1u) ? 0.9f : 0.1f;
   return w;
@@ -88,7 +89,8 @@ struct ViewAggregation {
   bool any_selected = false;
   float weights[kMaxSourceViews];
   uint32_t mask = 0;
-  // The fallback view: its costs, and the weight it was given.
+  // The fallback view so far: the view whose candidate cost is lowest, and
+  // its costs of every hypothesis.
   int best_view = -1;
   float best_view_cost = 1e30f;
   float best_view_costs[kMaxHypotheses];

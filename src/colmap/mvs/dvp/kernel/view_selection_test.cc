@@ -79,7 +79,7 @@ TEST(ViewAggregation, EqualsTheWeightedMeanOverAFullCostMatrix) {
   std::mt19937 gen(7);
   std::uniform_real_distribution<float> cost(0.0f, 2.0f);
   KernelParams p;
-  const float restored_weight = RestoredViewWeight(p);
+  const float restored_weight = ThresholdMatchWeight(p);
   int fallbacks = 0;
   for (int trial = 0; trial < 400; ++trial) {
     const int num_views = 1 + trial % kMaxSourceViews;
