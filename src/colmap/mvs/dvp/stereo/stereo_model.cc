@@ -79,7 +79,7 @@ StereoModel::StereoModel(const Model& model) {
   }
   for (const Model::Point& point : model.points) {
     points.xyz.insert(points.xyz.end(), {point.x, point.y, point.z});
-    points.track_views.insert(points.track_views.end(), point.track.begin(), point.track.end());
+    for (const int v : point.track) points.track_views.push_back(v);
     points.track_begin.push_back(points.track_views.size());
   }
   ComputeFromPoints(points);
@@ -116,11 +116,12 @@ void StereoModel::ComputeFromPoints(const CompactSparseModel& points) {
   const size_t num_images = images_.size();
   const size_t num_points = points.NumPoints();
   THROW_CHECK_LT(num_points, std::numeric_limits<uint32_t>::max());
-  for (const int v : points.track_views) {
-    THROW_CHECK(v >= 0 && static_cast<size_t>(v) < num_images) << "track of a missing image";
-  }
   std::vector<size_t> begin(num_images + 1, 0);
-  for (const int v : points.track_views) ++begin[v + 1];
+  for (size_t e = 0; e < points.track_views.size(); ++e) {
+    const int v = points.track_views[e];
+    THROW_CHECK(v >= 0 && static_cast<size_t>(v) < num_images) << "track of a missing image";
+    ++begin[v + 1];
+  }
   std::partial_sum(begin.begin(), begin.end(), begin.begin());
   OverlapScratch scratch;
   scratch.proj_centers.resize(num_images);

@@ -11,6 +11,7 @@
 #include "colmap/mvs/dvp/util/sparse_model_errors.h"
 #include "colmap/sensor/models.h"
 #include "colmap/util/endian.h"
+#include "colmap/util/logging.h"
 
 namespace colmap {
 namespace mvs {
@@ -234,6 +235,21 @@ CompactSparseModel ReadBinaryModel(const SparseModelFiles& files) {
 }
 
 }  // namespace
+
+void TrackViews::push_back(int view) {
+  THROW_CHECK_GE(view, 0);
+  low_.push_back(static_cast<uint16_t>(view & 0xFFFF));
+  if (view > 0xFFFF && high_.empty()) high_.assign(low_.size() - 1, 0);
+  if (!high_.empty()) high_.push_back(static_cast<uint16_t>(view >> 16));
+}
+
+bool TrackViews::operator==(const TrackViews& other) const {
+  if (size() != other.size()) return false;
+  for (size_t e = 0; e < size(); ++e) {
+    if ((*this)[e] != other[e]) return false;
+  }
+  return true;
+}
 
 CompactSparseModel CompactFromReconstruction(const Reconstruction& reconstruction) {
   CompactSparseModel model;

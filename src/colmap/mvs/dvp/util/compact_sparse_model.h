@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,23 @@
 namespace colmap {
 namespace mvs {
 namespace dvp {
+
+// The view indices of all tracks, the largest part of a model: two bytes
+// each while every index is below 65,536, four from the first one above.
+class TrackViews {
+ public:
+  void reserve(size_t n) { low_.reserve(n); }
+  void push_back(int view);
+  size_t size() const { return low_.size(); }
+  int operator[](size_t e) const {
+    return high_.empty() ? low_[e] : (static_cast<int>(high_[e]) << 16) | low_[e];
+  }
+  bool operator==(const TrackViews& other) const;
+
+ private:
+  std::vector<uint16_t> low_;
+  std::vector<uint16_t> high_;  // empty until an index needs it
+};
 
 struct CompactSparseModel {
   // One registered image, its matrices in float and row-major as mvs::Model
@@ -35,7 +53,7 @@ struct CompactSparseModel {
   // view indices, an image seeing a point twice listed twice (as COLMAP's
   // tracks do). track_begin has one entry more than there are points.
   std::vector<size_t> track_begin{0};
-  std::vector<int> track_views;
+  TrackViews track_views;
 
   size_t NumPoints() const { return track_begin.size() - 1; }
 };

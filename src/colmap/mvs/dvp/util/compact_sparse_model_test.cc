@@ -118,6 +118,21 @@ TEST(CompactSparseModel, AModelWithoutImagesIsNamed) {
   EXPECT_NAMES(ErrorOf(dir), (dir / "images.bin").string() + " holds no images");
 }
 
+TEST(TrackViews, KeepsEveryIndexBelowAndAbove65536) {
+  const std::vector<int> values = {0, 7, 65535, 3, 65536, 12, 1 << 20, 65535, 0};
+  TrackViews views;
+  TrackViews small;
+  for (size_t e = 0; e < values.size(); ++e) {
+    views.push_back(values[e]);
+    if (e < 4) small.push_back(values[e]);
+  }
+  ASSERT_EQ(views.size(), values.size());
+  for (size_t e = 0; e < values.size(); ++e) EXPECT_EQ(views[e], values[e]) << e;
+  for (size_t e = 0; e < 4; ++e) EXPECT_EQ(small[e], values[e]) << e;
+  EXPECT_FALSE(views == small);
+  EXPECT_THROW(views.push_back(-1), std::exception);
+}
+
 }  // namespace
 }  // namespace dvp
 }  // namespace mvs
