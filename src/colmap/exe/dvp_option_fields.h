@@ -137,6 +137,12 @@ void VisitDvpPriorOptionFields(Visitor&& visit) {
         "SfM points needed to align monocular depth");
   visit("alignment_inlier_threshold", DVP_FIELD(alignment_inlier_threshold),
         "relative inverse-depth residual of an inlier");
+  visit("cross_view_weight", DVP_FIELD(cross_view_weight),
+        "weight of the other views' coarse depth in the alignment; 0: off");
+  visit("cross_view_neighbors", DVP_FIELD(cross_view_neighbors),
+        "views sharing the most SfM points that the refit uses");
+  visit("paper_configuration", DVP_FIELD(paper_configuration),
+        "1: the paper's configuration (cross_view_weight 0)");
   visit("num_threads", DVP_FIELD(num_threads), "-1: all cores");
   visit("overwrite", DVP_FIELD(overwrite), "0: skip images whose outputs exist (resume)");
   visit("write_previews", DVP_FIELD(write_previews), "");

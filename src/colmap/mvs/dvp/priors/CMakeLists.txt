@@ -3,6 +3,7 @@
 add_library(colmap_dvp_priors STATIC
   prior_options.h prior_options.cc
   mono_depth.h mono_depth.cc
+  cross_view_alignment.h cross_view_alignment.cc
   edges.h edges.cc
   region_planes.h region_planes.cc
   region_partition.h region_partition.cc
@@ -16,7 +17,7 @@ target_link_libraries(colmap_dvp_priors PUBLIC
 if(DVP_TESTS_ENABLED)
   add_library(colmap_dvp_priors_testing STATIC test_scenes.h test_scenes.cc)
   target_link_libraries(colmap_dvp_priors_testing PUBLIC colmap_dvp_priors)
-  foreach(name prior_options mono_depth edges region_planes region_partition
+  foreach(name prior_options mono_depth cross_view_alignment edges region_planes region_partition
                homogeneous_areas
                prior_io prior_extractor)
     dvp_add_test(dvp_${name}_test SRCS ${name}_test.cc

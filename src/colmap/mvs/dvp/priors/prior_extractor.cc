@@ -22,6 +22,7 @@
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace colmap {
 namespace mvs {
@@ -68,21 +69,13 @@ struct Workspace {
   MapKind mono_kind = MapKind::kInverseDepth;
 };
 
-ImagePriorInput LoadImageInput(const Workspace& workspace,
-                               const Reconstruction& reconstruction,
-                               const Image& image) {
+// An image's input without its gray levels: coarse depth, points, camera.
+ImagePriorInput LoadCoarseInput(const Workspace& workspace,
+                                const Reconstruction& reconstruction,
+                                const Image& image) {
   ImagePriorInput input;
   input.name = image.Name();
   const Camera& camera = reconstruction.Camera(image.CameraId());
-  const std::string image_path =
-      (fs::path(workspace.images_dir) / image.Name()).string();
-  input.gray = ReadGrayLevels(image_path);
-  THROW_CHECK(input.gray.width == static_cast<int>(camera.width) &&
-              input.gray.height == static_cast<int>(camera.height))
-      << "Image " << image_path << " is " << input.gray.width << "x"
-      << input.gray.height << " but its camera in sparse/ is " << camera.width
-      << "x" << camera.height
-      << ": the workspace is inconsistent; re-run image_undistorter.";
   input.intrinsics.fx = camera.FocalLengthX();
   input.intrinsics.fy = camera.FocalLengthY();
   input.intrinsics.cx = camera.PrincipalPointX();
@@ -110,8 +103,8 @@ ImagePriorInput LoadImageInput(const Workspace& workspace,
     raw = ToInverseDepth(ReadFloatMat(depth_path), MapKind::kDepth);
     input.metric = true;
   }
-  input.inverse_depth =
-      ResampleToSize(raw, input.gray.width, input.gray.height, depth_path);
+  input.inverse_depth = ResampleToSize(raw, static_cast<int>(camera.width),
+                                       static_cast<int>(camera.height), depth_path);
 
   for (const Point2D& point2D : image.Points2D()) {
     if (!point2D.HasPoint3D()) continue;
@@ -122,6 +115,89 @@ ImagePriorInput LoadImageInput(const Workspace& workspace,
     }
   }
   return input;
+}
+
+ImagePriorInput LoadImageInput(const Workspace& workspace,
+                               const Reconstruction& reconstruction,
+                               const Image& image) {
+  const Camera& camera = reconstruction.Camera(image.CameraId());
+  const std::string image_path = (fs::path(workspace.images_dir) / image.Name()).string();
+  Grid<float> gray = ReadGrayLevels(image_path);
+  THROW_CHECK(gray.width == static_cast<int>(camera.width) &&
+              gray.height == static_cast<int>(camera.height))
+      << "Image " << image_path << " is " << gray.width << "x" << gray.height
+      << " but its camera in sparse/ is " << camera.width << "x" << camera.height
+      << ": the workspace is inconsistent; re-run image_undistorter.";
+  ImagePriorInput input = LoadCoarseInput(workspace, reconstruction, image);
+  input.gray = std::move(gray);
+  return input;
+}
+
+// Samples along the longer side of the coarse maps the cross-view refit
+// compares: enough for a 2-parameter fit, a few kB per image.
+constexpr int kCrossViewSamples = 128;
+constexpr size_t kCrossViewPoints = 1000;
+
+// The coarse view of one image; unaligned (and so unused) if its inputs
+// cannot be read, which its own prior then reports.
+CoarseView LoadCoarseView(const Workspace& workspace, const Reconstruction& reconstruction,
+                          const Image& image, const DvpPriorOptions& options) {
+  CoarseView view;
+  try {
+    const ImagePriorInput input = LoadCoarseInput(workspace, reconstruction, image);
+    view.samples = SampleCoarse(input.inverse_depth, kCrossViewSamples, &view.step);
+    view.intrinsics = input.intrinsics;
+    view.rotation = image.CamFromWorld().rotation.toRotationMatrix();
+    view.translation = image.CamFromWorld().translation;
+    view.alignment = AlignToPoints(input.inverse_depth, input.points, options.min_alignment_points,
+                                   options.alignment_inlier_threshold);
+    // Every k-th point: the refit fits two numbers, and a few thousand
+    // points per image would dominate the memory of a large model.
+    const size_t stride = input.points.size() / kCrossViewPoints + 1;
+    for (size_t k = 0; k < input.points.size(); k += stride) view.points.push_back(input.points[k]);
+  } catch (const std::exception&) {
+    view.alignment.success = false;
+  }
+  return view;
+}
+
+// The cross-view refit of each image of `image_ids`, from the coarse maps of
+// those images and of the images they overlap most.
+std::unordered_map<image_t, CrossViewFit> RefitAcrossViews(
+    const Workspace& workspace, const Reconstruction& reconstruction,
+    const std::vector<image_t>& image_ids, const DvpPriorOptions& options) {
+  Timer timer;
+  timer.Start();
+  std::unordered_map<image_t, std::vector<image_t>> neighbors;
+  std::unordered_map<image_t, int> index;
+  std::vector<image_t> involved;
+  const auto involve = [&](image_t id) {
+    if (index.emplace(id, static_cast<int>(involved.size())).second) involved.push_back(id);
+  };
+  for (const image_t id : image_ids) {
+    involve(id);
+    neighbors[id] = MostOverlappingImages(reconstruction, id, options.cross_view_neighbors);
+    for (const image_t other : neighbors[id]) involve(other);
+  }
+  std::vector<CoarseView> views(involved.size());
+  ThreadPool pool(GetEffectiveNumThreads(options.num_threads));
+  for (size_t k = 0; k < involved.size(); ++k) {
+    pool.AddTask([&, k]() {
+      views[k] = LoadCoarseView(workspace, reconstruction, reconstruction.Image(involved[k]),
+                                options);
+    });
+  }
+  pool.Wait();
+  std::unordered_map<image_t, CrossViewFit> fits;
+  for (const image_t id : image_ids) {
+    std::vector<int> others;
+    for (const image_t other : neighbors[id]) others.push_back(index.at(other));
+    fits[id] = dvp::RefitAcrossViews(views, index.at(id), others, options.CrossViewWeight());
+  }
+  LOG(INFO) << "Cross-view alignment: " << image_ids.size() << " images refit against "
+            << involved.size() << " coarse maps in " << std::fixed << std::setprecision(1)
+            << timer.ElapsedSeconds() << " s";
+  return fits;
 }
 
 void RemoveQuietly(const std::string& path) {
@@ -156,6 +232,10 @@ ImagePrior ComputeImagePrior(const ImagePriorInput& input,
         AlignToPoints(input.inverse_depth, input.points,
                       options.min_alignment_points,
                       options.alignment_inlier_threshold);
+    if (prior.alignment.success && input.cross_view.num_samples > 0) {
+      prior.alignment.scale = input.cross_view.scale;
+      prior.alignment.shift = input.cross_view.shift;
+    }
     if (prior.alignment.success) {
       prior.inverse_depth = ApplyAlignment(input.inverse_depth, prior.alignment);
       prior.aligned = true;
@@ -313,8 +393,11 @@ std::string DescribePrior(const ImagePriorInput& input, const ImagePrior& prior)
     line << "aligned to " << prior.alignment.num_inliers << "/"
          << prior.alignment.num_points << " SfM points (median residual "
          << Percent(prior.alignment.median_residual) << ", scale "
-         << prior.alignment.scale << ", shift " << prior.alignment.shift
-         << ")";
+         << prior.alignment.scale << ", shift " << prior.alignment.shift << ")";
+    if (input.cross_view.num_samples > 0) {
+      line << " refit to " << input.cross_view.num_samples << " samples of "
+           << input.cross_view.num_views << " other views";
+    }
   } else {
     line << "not aligned";
   }
@@ -362,6 +445,13 @@ PriorExtractionSummary DvpPriorExtractor::Run() {
       ReadSparseModel((fs::path(workspace_path_) / "sparse").string());
   const std::vector<image_t> image_ids = SelectImages(reconstruction, selection);
 
+  // Every selected image: which are finished is known only per image below,
+  // and the refit of one needs the maps of its neighbours anyway.
+  std::unordered_map<image_t, CrossViewFit> cross_view_fits;
+  if (workspace.use_mono && options_.CrossViewWeight() > 0) {
+    cross_view_fits = RefitAcrossViews(workspace, reconstruction, image_ids, options_);
+  }
+
   PriorExtractionSummary summary;
   summary.num_images = static_cast<int>(image_ids.size());
   std::mutex mutex;
@@ -391,8 +481,9 @@ PriorExtractionSummary DvpPriorExtractor::Run() {
     Timer timer;
     timer.Start();
     try {
-      const ImagePriorInput input =
-          LoadImageInput(workspace, reconstruction, image);
+      ImagePriorInput input = LoadImageInput(workspace, reconstruction, image);
+      const auto fit = cross_view_fits.find(image_id);
+      if (fit != cross_view_fits.end()) input.cross_view = fit->second;
       const ImagePrior prior = ComputeImagePrior(input, options_);
       WriteImagePrior(workspace.priors_dir, name, prior, input.gray,
                       options_.write_previews);

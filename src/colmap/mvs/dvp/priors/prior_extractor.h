@@ -6,6 +6,7 @@
 #pragma once
 
 #include "colmap/mvs/dvp/util/grid.h"
+#include "colmap/mvs/dvp/priors/cross_view_alignment.h"
 #include "colmap/mvs/dvp/priors/homogeneous_areas.h"
 #include "colmap/mvs/dvp/priors/mono_depth.h"
 #include "colmap/mvs/dvp/priors/prior_options.h"
@@ -28,6 +29,9 @@ struct ImagePriorInput {
   bool metric = false;
   std::vector<DepthObservation> points;  // SfM points seen in the image
   PinholeIntrinsics intrinsics;
+  // With samples, the alignment refit across views, whose scale and shift
+  // replace those of the fit to the points.
+  CrossViewFit cross_view;
 };
 
 struct ImagePrior {

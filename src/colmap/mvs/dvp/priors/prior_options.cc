@@ -39,6 +39,8 @@ bool DvpPriorOptions::Check() const {
   CHECK_OPTION_GE(ransac_iterations, 1);
   CHECK_OPTION_GE(min_alignment_points, 2);
   CHECK_OPTION_GT(alignment_inlier_threshold, 0.0);
+  CHECK_OPTION_GE(cross_view_weight, 0.0);
+  CHECK_OPTION_GE(cross_view_neighbors, 1);
   CHECK_OPTION_NE(num_threads, 0);
   CHECK_OPTION_GE(num_threads, -1);
   try {

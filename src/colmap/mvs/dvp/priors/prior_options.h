@@ -74,6 +74,15 @@ struct DvpPriorOptions {
   int min_alignment_points = 10;
   // Relative inverse-depth residual below which a point is an inlier.
   double alignment_inlier_threshold = 0.05;
+  // Cross-view refit of the alignment (ours, cross_view_alignment.h): the
+  // weight of the other views' aligned coarse depth against the view's own
+  // SfM points (1); 0 turns it off. Each view uses the
+  // cross_view_neighbors images it shares the most SfM points with.
+  double cross_view_weight = 1.0;
+  int cross_view_neighbors = 8;
+  // The paper's configuration: the components of ours above off, whatever
+  // they say (dvp_patch_match_stereo has the same switch for its own).
+  bool paper_configuration = false;
 
   int num_threads = -1;
   bool overwrite = false;
@@ -85,6 +94,8 @@ struct DvpPriorOptions {
 
   // mono_depth_path, or <workspace>/mono_depth when it is empty.
   std::string MonoDepthDir(const std::string& workspace_path) const;
+
+  double CrossViewWeight() const { return paper_configuration ? 0.0 : cross_view_weight; }
 
   double InlierThreshold() const {
     return inlier_threshold > 0 ? inlier_threshold : delta;
