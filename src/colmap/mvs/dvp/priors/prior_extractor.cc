@@ -163,7 +163,7 @@ CoarseView LoadCoarseView(const Workspace& workspace, const Reconstruction& reco
 
 // The cross-view refit of each image of `image_ids`, from the coarse maps of
 // those images and of the images they overlap most.
-std::unordered_map<image_t, CrossViewFit> RefitAcrossViews(
+std::unordered_map<image_t, CrossViewFit> CrossViewFits(
     const Workspace& workspace, const Reconstruction& reconstruction,
     const std::vector<image_t>& image_ids, const DvpPriorOptions& options) {
   Timer timer;
@@ -188,12 +188,17 @@ std::unordered_map<image_t, CrossViewFit> RefitAcrossViews(
     });
   }
   pool.Wait();
-  std::unordered_map<image_t, CrossViewFit> fits;
-  for (const image_t id : image_ids) {
-    std::vector<int> others;
-    for (const image_t other : neighbors[id]) others.push_back(index.at(other));
-    fits[id] = dvp::RefitAcrossViews(views, index.at(id), others, options.CrossViewWeight());
+  std::vector<CrossViewFit> refits(image_ids.size());
+  for (size_t k = 0; k < image_ids.size(); ++k) {
+    pool.AddTask([&, k]() {
+      std::vector<int> others;
+      for (const image_t other : neighbors.at(image_ids[k])) others.push_back(index.at(other));
+      refits[k] = RefitAcrossViews(views, index.at(image_ids[k]), others, options.CrossViewWeight());
+    });
   }
+  pool.Wait();
+  std::unordered_map<image_t, CrossViewFit> fits;
+  for (size_t k = 0; k < image_ids.size(); ++k) fits[image_ids[k]] = refits[k];
   LOG(INFO) << "Cross-view alignment: " << image_ids.size() << " images refit against "
             << involved.size() << " coarse maps in " << std::fixed << std::setprecision(1)
             << timer.ElapsedSeconds() << " s";
@@ -449,7 +454,7 @@ PriorExtractionSummary DvpPriorExtractor::Run() {
   // and the refit of one needs the maps of its neighbours anyway.
   std::unordered_map<image_t, CrossViewFit> cross_view_fits;
   if (workspace.use_mono && options_.CrossViewWeight() > 0) {
-    cross_view_fits = RefitAcrossViews(workspace, reconstruction, image_ids, options_);
+    cross_view_fits = CrossViewFits(workspace, reconstruction, image_ids, options_);
   }
 
   PriorExtractionSummary summary;
