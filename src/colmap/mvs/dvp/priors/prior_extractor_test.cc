@@ -5,6 +5,7 @@
 #include "colmap/mvs/dvp/priors/prior_io.h"
 #include "colmap/mvs/dvp/priors/test_scenes.h"
 #include "colmap/mvs/dvp/util/process_lock.h"
+#include "colmap/scene/reconstruction.h"
 
 #include <cmath>
 #include <filesystem>
@@ -84,6 +85,58 @@ TEST(PriorExtractor, WritesAlignedPriorsForAMonocularWorkspace) {
   for (const auto& entry : fs::recursive_directory_iterator(priors)) {
     EXPECT_NE(entry.path().extension(), ".tmp") << entry.path();
   }
+}
+
+// Three views from one pose see the same points. view_1's monocular map has
+// 1 % noise, and its points cover one 30 px patch of the left wall, over
+// which the depth varies little: the noise sets the points-only fit's scale,
+// which is then off across the image (failure (a) of issue #13). The other
+// two views' coarse depth covers the image and corrects it.
+double CrossViewAlignedBias(double weight) {
+  const std::string dir = testing::NewTestDir("extract_cross_view_" + std::to_string(weight));
+  testing::WriteCornerWorkspace(dir, 3, 400, /*mono_scale=*/0.2, /*mono_shift=*/0.3,
+                                /*shared_tracks=*/true);
+  const std::string mono_path = (fs::path(dir) / "mono_depth" / "view_1.npy").string();
+  Grid<float> mono = ReadScalarMap(mono_path);
+  testing::AddRelativeNoise(&mono, 0.03, 7);
+  WriteNpy(mono_path, mono);
+  Reconstruction reconstruction;
+  reconstruction.Read((fs::path(dir) / "sparse").string());
+  const colmap::Image& view_1 = reconstruction.Image(2);
+  for (point2D_t idx = 0; idx < view_1.NumPoints2D(); ++idx) {
+    const Eigen::Vector2d xy = view_1.Point2D(idx).xy;
+    if (xy.x() < 20 || xy.x() > 40 || xy.y() < 30 || xy.y() > 50) {
+      reconstruction.DeleteObservation(2, idx);  // the track keeps views 0 and 2
+    }
+  }
+  reconstruction.Write((fs::path(dir) / "sparse").string());
+
+  DvpPriorOptions options = TestOptions();
+  options.cross_view_weight = weight;
+  const PriorExtractionSummary summary = DvpPriorExtractor(options, dir).Run();
+  EXPECT_EQ(summary.num_written, 3);
+  const Grid<float> depth = ReadFloatMat(PriorDepthPath(PriorsDirectory(dir), "view_1.png"));
+  const testing::CornerScene scene = testing::MakeCornerScene();
+  // The mean signed error on the right wall, far from the patch: the
+  // noise averages out there, a wrong scale does not.
+  double sum = 0;
+  int count = 0;
+  for (int y = 0; y < depth.height; ++y) {
+    for (int x = 70; x < depth.width; ++x) {
+      const double truth = 1.0 / scene.inverse_depth(x, y);
+      sum += (depth(x, y) - truth) / truth;
+      ++count;
+    }
+  }
+  return sum / count;
+}
+
+TEST(PriorExtractor, CrossViewAlignmentCorrectsAViewWhosePointsCoverOnePatch) {
+  const double points_only = CrossViewAlignedBias(0.0);
+  const double cross_view = CrossViewAlignedBias(1.0);
+  EXPECT_GT(std::abs(points_only), 0.005);
+  // Measured: 0.8 % and 0.4 % (the two exact views are pulled a little by view_1).
+  EXPECT_LT(std::abs(cross_view), 0.6 * std::abs(points_only));
 }
 
 TEST(PriorExtractor, ResumesBySkippingFinishedImages) {

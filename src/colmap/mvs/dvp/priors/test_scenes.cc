@@ -114,7 +114,8 @@ void WriteCornerWorkspace(const std::string& dir,
                           const int num_images,
                           const int num_points,
                           const double mono_scale,
-                          const double mono_shift) {
+                          const double mono_shift,
+                          const bool shared_tracks) {
   namespace fs = std::filesystem;
   const CornerScene scene = MakeCornerScene();
   fs::create_directories(fs::path(dir) / "images");
@@ -127,6 +128,16 @@ void WriteCornerWorkspace(const std::string& dir,
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(2.0, scene.width - 2.0);
   std::uniform_real_distribution<double> v(2.0, scene.height - 2.0);
+  // The 3D point of observation xy, on the wall it sees.
+  const auto point_of = [&](const Eigen::Vector2d& xy) {
+    const int plane = xy.x() < scene.crease_x ? 0 : 1;
+    const double w = PlaneInverseDepth(scene.planes[plane], scene.intrinsics, xy.x() - 0.5,
+                                       xy.y() - 0.5);
+    const Eigen::Vector3d ray((xy.x() - scene.intrinsics.cx) / scene.intrinsics.fx,
+                              (xy.y() - scene.intrinsics.cy) / scene.intrinsics.fy, 1.0);
+    return Eigen::Vector3d(ray / w);
+  };
+  std::vector<Eigen::Vector2d> points2D;
   for (int k = 0; k < num_images; ++k) {
     const std::string name = "view_" + std::to_string(k) + ".png";
     Grid<uint8_t> image(scene.width, scene.height);
@@ -139,22 +150,17 @@ void WriteCornerWorkspace(const std::string& dir,
     colmap_image.SetImageId(k + 1);
     colmap_image.SetCameraId(1);
     colmap_image.SetName(name);
-    std::vector<Eigen::Vector2d> points2D;
-    for (int i = 0; i < num_points; ++i) points2D.emplace_back(u(rng), v(rng));
+    if (k == 0 || !shared_tracks) {
+      points2D.clear();
+      for (int i = 0; i < num_points; ++i) points2D.emplace_back(u(rng), v(rng));
+    }
     colmap_image.SetPoints2D(points2D);
     reconstruction.AddImage(colmap_image);
     reconstruction.RegisterImage(k + 1);
-    for (int i = 0; i < num_points; ++i) {
-      const Eigen::Vector2d& xy = points2D[i];
-      const int plane = xy.x() < scene.crease_x ? 0 : 1;
-      const double w = PlaneInverseDepth(scene.planes[plane], scene.intrinsics,
-                                         xy.x() - 0.5, xy.y() - 0.5);
-      const Eigen::Vector3d ray(
-          (xy.x() - scene.intrinsics.cx) / scene.intrinsics.fx,
-          (xy.y() - scene.intrinsics.cy) / scene.intrinsics.fy, 1.0);
+    for (int i = 0; i < num_points && !shared_tracks; ++i) {
       Track track;
       track.AddElement(k + 1, i);
-      reconstruction.AddPoint3D(ray / w, track);
+      reconstruction.AddPoint3D(point_of(points2D[i]), track);
     }
 
     if (mono_scale > 0) {
@@ -175,6 +181,11 @@ void WriteCornerWorkspace(const std::string& dir,
                    .string(),
                mono);
     }
+  }
+  for (int i = 0; i < num_points && shared_tracks; ++i) {
+    Track track;
+    for (int k = 0; k < num_images; ++k) track.AddElement(k + 1, i);
+    reconstruction.AddPoint3D(point_of(points2D[i]), track);
   }
   reconstruction.Write((fs::path(dir) / "sparse").string());
 }

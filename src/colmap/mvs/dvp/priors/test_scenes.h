@@ -62,12 +62,15 @@ CornerScene MakeCornerScene();
 // from the same pose): images/view_<k>.png, sparse/ with one PINHOLE camera
 // and `num_points` SfM points per image on the walls, and, if
 // `mono_scale` > 0, mono_depth/view_<k>.npy holding the inverse depth as
-// (w - mono_shift) / mono_scale at half resolution.
+// (w - mono_shift) / mono_scale at half resolution. With `shared_tracks`,
+// every image observes the same points (one track through all images)
+// instead of points of its own.
 void WriteCornerWorkspace(const std::string& dir,
                           int num_images,
                           int num_points,
                           double mono_scale,
-                          double mono_shift);
+                          double mono_shift,
+                          bool shared_tracks = false);
 
 }  // namespace testing
 }  // namespace dvp
