@@ -450,11 +450,24 @@ PriorExtractionSummary DvpPriorExtractor::Run() {
       ReadSparseModel((fs::path(workspace_path_) / "sparse").string());
   const std::vector<image_t> image_ids = SelectImages(reconstruction, selection);
 
-  // Every selected image: which are finished is known only per image below,
-  // and the refit of one needs the maps of its neighbours anyway.
+  // Only the images still to compute (a finished run resumed reads no map);
+  // their neighbours' maps are read whether finished or not.
   std::unordered_map<image_t, CrossViewFit> cross_view_fits;
   if (workspace.use_mono && options_.CrossViewWeight() > 0) {
-    cross_view_fits = CrossViewFits(workspace, reconstruction, image_ids, options_);
+    std::vector<image_t> pending;
+    for (const image_t image_id : image_ids) {
+      const Image& image = reconstruction.Image(image_id);
+      const Camera& camera = reconstruction.Camera(image.CameraId());
+      if (options_.overwrite ||
+          !CheckPriorOutputs(workspace.priors_dir, image.Name(), static_cast<int>(camera.width),
+                             static_cast<int>(camera.height))
+               .empty()) {
+        pending.push_back(image_id);
+      }
+    }
+    if (!pending.empty()) {
+      cross_view_fits = CrossViewFits(workspace, reconstruction, pending, options_);
+    }
   }
 
   PriorExtractionSummary summary;
