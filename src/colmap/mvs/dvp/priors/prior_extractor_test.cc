@@ -88,7 +88,7 @@ TEST(PriorExtractor, WritesAlignedPriorsForAMonocularWorkspace) {
 }
 
 // Three views from one pose see the same points. view_1's monocular map has
-// 1 % noise, and its points cover one 30 px patch of the left wall, over
+// 3 % noise, and its points cover one 20 px patch of the left wall, over
 // which the depth varies little: the noise sets the points-only fit's scale,
 // which is then off across the image (failure (a) of issue #13). The other
 // two views' coarse depth covers the image and corrects it.
