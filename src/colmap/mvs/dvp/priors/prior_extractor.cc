@@ -427,6 +427,29 @@ std::vector<image_t> SelectImages(const Reconstruction& reconstruction,
   return selected;
 }
 
+// Per image of `image_ids`, why its prior must be computed: empty when its
+// outputs exist and read back (resume skips it), "overwrite" with overwrite.
+// The checks read the outputs back, so they run on the pool, once.
+std::vector<std::string> ReasonsToCompute(const Workspace& workspace,
+                                          const Reconstruction& reconstruction,
+                                          const std::vector<image_t>& image_ids,
+                                          const DvpPriorOptions& options) {
+  std::vector<std::string> reasons(image_ids.size(), "overwrite");
+  if (options.overwrite) return reasons;
+  ThreadPool pool(GetEffectiveNumThreads(options.num_threads));
+  for (size_t k = 0; k < image_ids.size(); ++k) {
+    pool.AddTask([&, k]() {
+      const Image& image = reconstruction.Image(image_ids[k]);
+      const Camera& camera = reconstruction.Camera(image.CameraId());
+      reasons[k] = CheckPriorOutputs(workspace.priors_dir, image.Name(),
+                                     static_cast<int>(camera.width),
+                                     static_cast<int>(camera.height));
+    });
+  }
+  pool.Wait();
+  return reasons;
+}
+
 }  // namespace
 
 PriorExtractionSummary DvpPriorExtractor::Run() {
@@ -450,20 +473,16 @@ PriorExtractionSummary DvpPriorExtractor::Run() {
       ReadSparseModel((fs::path(workspace_path_) / "sparse").string());
   const std::vector<image_t> image_ids = SelectImages(reconstruction, selection);
 
+  const std::vector<std::string> reasons =
+      ReasonsToCompute(workspace, reconstruction, image_ids, options_);
+
   // Only the images still to compute (a finished run resumed reads no map);
   // their neighbours' maps are read whether finished or not.
   std::unordered_map<image_t, CrossViewFit> cross_view_fits;
   if (workspace.use_mono && options_.CrossViewWeight() > 0) {
     std::vector<image_t> pending;
-    for (const image_t image_id : image_ids) {
-      const Image& image = reconstruction.Image(image_id);
-      const Camera& camera = reconstruction.Camera(image.CameraId());
-      if (options_.overwrite ||
-          !CheckPriorOutputs(workspace.priors_dir, image.Name(), static_cast<int>(camera.width),
-                             static_cast<int>(camera.height))
-               .empty()) {
-        pending.push_back(image_id);
-      }
+    for (size_t k = 0; k < image_ids.size(); ++k) {
+      if (!reasons[k].empty()) pending.push_back(image_ids[k]);
     }
     if (!pending.empty()) {
       cross_view_fits = CrossViewFits(workspace, reconstruction, pending, options_);
@@ -474,27 +493,23 @@ PriorExtractionSummary DvpPriorExtractor::Run() {
   summary.num_images = static_cast<int>(image_ids.size());
   std::mutex mutex;
   std::atomic<int> finished(0);
-  const auto process = [&](const image_t image_id) {
+  const auto process = [&](const size_t k) {
+    const image_t image_id = image_ids[k];
     const Image& image = reconstruction.Image(image_id);
     const std::string& name = image.Name();
     const auto progress = [&]() {
       return "[" + std::to_string(++finished) + "/" +
              std::to_string(summary.num_images) + "] " + name + ": ";
     };
-    if (!options_.overwrite) {
-      const Camera& camera = reconstruction.Camera(image.CameraId());
-      const std::string why =
-          CheckPriorOutputs(workspace.priors_dir, name, static_cast<int>(camera.width),
-                            static_cast<int>(camera.height));
+    if (reasons[k].empty()) {
       std::lock_guard<std::mutex> lock(mutex);
-      if (why.empty()) {
-        ++summary.num_skipped;
-        LOG(INFO) << progress() << "done earlier, skipped";
-        return;
-      }
-      if (AnyOutputExists(workspace.priors_dir, name)) {
-        LOG(WARNING) << "Image " << name << ": " << why << "; recomputing its prior.";
-      }
+      ++summary.num_skipped;
+      LOG(INFO) << progress() << "done earlier, skipped";
+      return;
+    }
+    if (!options_.overwrite && AnyOutputExists(workspace.priors_dir, name)) {
+      std::lock_guard<std::mutex> lock(mutex);
+      LOG(WARNING) << "Image " << name << ": " << reasons[k] << "; recomputing its prior.";
     }
     Timer timer;
     timer.Start();
@@ -521,9 +536,7 @@ PriorExtractionSummary DvpPriorExtractor::Run() {
   };
 
   ThreadPool pool(GetEffectiveNumThreads(options_.num_threads));
-  for (const image_t image_id : image_ids) {
-    pool.AddTask(process, image_id);
-  }
+  for (size_t k = 0; k < image_ids.size(); ++k) pool.AddTask(process, k);
   pool.Wait();
   return summary;
 }
