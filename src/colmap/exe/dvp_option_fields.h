@@ -29,6 +29,8 @@ void VisitDvpPatchMatchOptionFields(Visitor&& visit) {
         "GB of host memory for image pyramids, prior maps and source depths");
   visit("depth_min", DVP_FIELD(kernel.depth_min), "<= 0: from the sparse points");
   visit("depth_max", DVP_FIELD(kernel.depth_max), "<= 0: from the sparse points");
+  visit("depth_range_from_prior", DVP_FIELD(kernel.depth_range_from_prior),
+        "Widen the sparse points' depth range to the prior's coarse depth (ours)");
   visit("num_scales", DVP_FIELD(num_scales), "-1: automatic");
   visit("coarsest_max_size", DVP_FIELD(coarsest_max_size), "");
   visit("num_iterations", DVP_FIELD(kernel.num_iterations), "");

@@ -90,6 +90,9 @@ struct KernelParams {
   // controller fills in the range per problem).
   float depth_min = -1.0f;
   float depth_max = -1.0f;
+  // Widen that range to hold the prior's coarse depth (ours,
+  // stereo/depth_range.h says why); the controller applies it.
+  bool depth_range_from_prior = true;
 
   // Matching cost: 1 - bilateral-weighted NCC on 11x11 patches; regular
   // pixels sample every other row and column.

@@ -2,6 +2,7 @@
 # the image pyramid and the controller that schedules the kernel's passes.
 add_library(colmap_dvp_stereo STATIC
   patch_match_options.h patch_match_options.cc
+  depth_range.h depth_range.cc
   stereo_model.h stereo_model.cc
   problem_config.h problem_config.cc
   problem_order.h problem_order.cc
@@ -21,7 +22,7 @@ target_link_libraries(colmap_dvp_stereo PUBLIC
 
 if(DVP_TESTS_ENABLED)
   dvp_add_test(dvp_stereo_work_queue_test
-    SRCS work_queue_test.cc bounded_cache_test.cc problem_order_test.cc
+    SRCS work_queue_test.cc bounded_cache_test.cc problem_order_test.cc depth_range_test.cc
     LINK_LIBS colmap_dvp_stereo)
   dvp_add_test(dvp_patch_match_options_test
     SRCS patch_match_options_test.cc

@@ -23,9 +23,10 @@ constexpr int kStateChannels = 4;  // depth, n.x, n.y, n.z
 // color, geometric), which the schedule fixes.
 void DescribeKernelParams(const KernelParams& k, std::ostream* out) {
   // A new field must be added here too, or a resume could mix runs.
-  static_assert(sizeof(KernelParams) == 176, "describe the new KernelParams field below");
+  static_assert(sizeof(KernelParams) == 180, "describe the new KernelParams field below");
 #define DVP_FIELD(name) *out << #name << "=" << k.name << "\n"
   DVP_FIELD(seed); DVP_FIELD(num_iterations); DVP_FIELD(depth_min); DVP_FIELD(depth_max);
+  DVP_FIELD(depth_range_from_prior);
   DVP_FIELD(patch_radius); DVP_FIELD(patch_step); DVP_FIELD(sigma_color);
   DVP_FIELD(sigma_spatial); DVP_FIELD(use_anchors); DVP_FIELD(edge_aligned_anchors);
   DVP_FIELD(centre_patch_step); DVP_FIELD(anchor_patch_step); DVP_FIELD(lambda);

@@ -12,6 +12,7 @@
 
 #include "colmap/mvs/dvp/kernel/area_planes.h"
 #include "colmap/mvs/dvp/kernel/prior_planes.h"
+#include "colmap/mvs/dvp/stereo/depth_range.h"
 #include "colmap/mvs/dvp/stereo/image_pyramid.h"
 #include "colmap/mvs/dvp/stereo/problem_order.h"
 #include "colmap/mvs/dvp/stereo/work_queue.h"
@@ -517,7 +518,7 @@ void DvpPatchMatchController::ProcessProblem(size_t worker, size_t problem_idx,
     if (!src_depths.back()->Empty()) ps.depth = src_depths.back().get();
     pp.sources.push_back(ps);
   }
-  pp.params = ProblemParams(problem, pass);
+  pp.params = ProblemParams(problem, pass, ref);
   std::vector<Plane> area_planes;
   if (pp.params.planar_prior_weight > 0 && !labels.Empty() && !ref.prior_depth.Empty()) {
     area_planes = AreaPriorPlanes(
@@ -540,14 +541,17 @@ void DvpPatchMatchController::ProcessProblem(size_t worker, size_t problem_idx,
 // The options' parameters with this problem's depth range and this
 // scale's anchor radius.
 KernelParams DvpPatchMatchController::ProblemParams(const StereoProblem& problem,
-                                                    const Pass& pass) const {
+                                                    const Pass& pass,
+                                                    const ViewInfo& ref) const {
   KernelParams params = options_.ToKernelParams();
   params.pass_index = pass.index;
   params.geometric = pass.geometric;
-  const auto [range_min, range_max] = workspace_->GetModel().DepthRanges()[problem.ref_image_idx];
-  params.depth_min = params.depth_min > 0 ? params.depth_min : range_min;
-  params.depth_max = params.depth_max > 0 ? params.depth_max : range_max;
-  const ViewInfo& ref = views_[problem.ref_image_idx];
+  DepthRange range = workspace_->GetModel().DepthRanges()[problem.ref_image_idx];
+  if (params.depth_range_from_prior && !ref.prior_depth.Empty()) {
+    range = UnionOfRanges(range, DepthMapRange(ref.prior_depth));
+  }
+  params.depth_min = params.depth_min > 0 ? params.depth_min : range.first;
+  params.depth_max = params.depth_max > 0 ? params.depth_max : range.second;
   if (!(params.depth_min > 0 && params.depth_max > params.depth_min)) {
     throw std::runtime_error("Image " + ref.name +
                              " sees no sparse points, so its depth range is unknown; pass "

@@ -100,7 +100,10 @@ class DvpPatchMatchController {
   bool ResumeProblem(size_t problem_idx, const Pass& pass);
   void VerifyOutputs() const;
   void ProcessProblem(size_t worker, size_t problem_idx, const Pass& pass);
-  KernelParams ProblemParams(const StereoProblem& problem, const Pass& pass) const;
+  // The pass's parameters for this problem: its depth range (the sparse
+  // points', widened to the reference's coarse depth) and anchor radius.
+  KernelParams ProblemParams(const StereoProblem& problem, const Pass& pass,
+                             const ViewInfo& ref) const;
   std::vector<Plane> InitialPlanes(size_t problem_idx, const Pass& pass, const ViewInfo& ref,
                                    bool* random_init) const;
   // One pass, of one shard (sharded_pass.cc).

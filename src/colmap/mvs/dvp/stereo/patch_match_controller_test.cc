@@ -70,12 +70,25 @@ class DvpPatchMatchTest : public ::testing::Test {
       cfg << name << "\n__all__\n";
     }
     cfg.close();
-    // Sparse points on the plane, seen by all three views: COLMAP's depth
-    // ranges come from them.
+    rec_ = rec;
+    WriteSparseModel(2.0);
+    options_.backend = "cpu";
+    options_.kernel.num_iterations = 2;
+    options_.num_geom_passes = 1;
+    options_.kernel.anchor_max_radius = 30;
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  // The sparse model with its points at depth points_z, seen by all three
+  // views: COLMAP's depth ranges come from them (the plane is at z = 2).
+  void WriteSparseModel(double points_z) {
+    Reconstruction rec = rec_;
+    const Intrinsics K = testing::TestIntrinsics(kW, kH);
+    const float xs[3] = {0.0f, 0.2f, -0.2f};
     std::vector<std::vector<Eigen::Vector2d>> points2D(3);
     std::vector<Eigen::Vector3d> xyz;
     for (float px : {-0.3f, 0.0f, 0.3f}) {
-      for (float py : {-0.2f, 0.2f}) xyz.emplace_back(px, py, 2.0);
+      for (float py : {-0.2f, 0.2f}) xyz.emplace_back(px, py, points_z);
     }
     for (int i = 0; i < 3; ++i) {
       for (const auto& X : xyz) {
@@ -89,12 +102,8 @@ class DvpPatchMatchTest : public ::testing::Test {
       rec.AddPoint3D(xyz[k], track);
     }
     rec.WriteBinary((root_ / "sparse").string());
-    options_.backend = "cpu";
-    options_.kernel.num_iterations = 2;
-    options_.num_geom_passes = 1;
-    options_.kernel.anchor_max_radius = 30;
   }
-  void TearDown() override { fs::remove_all(root_); }
+
 
   std::string Map(const std::string& kind, const std::string& name, const char* type) const {
     return (root_ / "stereo" / kind / (name + "." + type + ".bin")).string();
@@ -125,6 +134,7 @@ class DvpPatchMatchTest : public ::testing::Test {
   void UseLabelsOnly() {
     options_.init_from_prior_depth = false;
     options_.kernel.planar_prior_weight = 0.0f;
+    options_.kernel.depth_range_from_prior = false;
   }
 
   void WriteLabels(const std::string& name, int w, int h) {
@@ -135,6 +145,7 @@ class DvpPatchMatchTest : public ::testing::Test {
   }
 
   fs::path root_;
+  Reconstruction rec_;  // cameras and images, without points
   DvpPatchMatchOptions options_;
 };
 
@@ -170,6 +181,36 @@ TEST_F(DvpPatchMatchTest, WritesColmapMapsThatMatchThePlane) {
   for (const auto& entry : fs::recursive_directory_iterator(root_)) {
     EXPECT_NE(entry.path().extension(), ".tmp") << entry.path();
   }
+}
+
+// A plane in front of every sparse point (the points at z = 4, the plane at
+// z = 2: a wall before the furniture that holds the points). COLMAP's range
+// from the points, [3, 5], cannot hold the plane; the prior's coarse depth
+// widens it, and the start from that depth is kept.
+TEST_F(DvpPatchMatchTest, APlaneInFrontOfTheSparsePointsIsReachedThroughThePriorsDepth) {
+  WriteSparseModel(4.0);
+  for (int i = 0; i < 3; ++i) {
+    const std::string name = "view" + std::to_string(i) + ".png";
+    WriteLabels(name, kW, kH);
+    Mat<float> coarse(kW, kH, 1);
+    coarse.Fill(2.0f);
+    coarse.Write((root_ / "stereo" / "dvp_priors" / (name + ".depth.bin")).string());
+  }
+  const auto share_on_plane = [&]() {
+    Mat<float> depth;
+    depth.Read(Map("depth_maps", "view0.png", "geometric"));
+    int on_plane = 0;
+    for (int y = 8; y < kH - 8; ++y) {
+      for (int x = 8; x < kW - 8; ++x) on_plane += std::fabs(depth.Get(y, x) - 2.0f) < 0.02f;
+    }
+    return static_cast<double>(on_plane) / ((kW - 16) * (kH - 16));
+  };
+  RunDvpPatchMatch(options_, root_.string());
+  EXPECT_GT(share_on_plane(), 0.9);
+  options_.kernel.depth_range_from_prior = false;
+  options_.overwrite = true;
+  RunDvpPatchMatch(options_, root_.string());
+  EXPECT_LT(share_on_plane(), 0.05);
 }
 
 TEST_F(DvpPatchMatchTest, ResumeSkipsFinishedProblems) {

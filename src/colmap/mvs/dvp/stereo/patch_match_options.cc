@@ -142,6 +142,7 @@ KernelParams DvpPatchMatchOptions::ToKernelParams() const {
     p.anchor_area_fallback = false;
     p.area_aware_patches = false;
     p.planar_prior_weight = 0.0f;
+    p.depth_range_from_prior = false;
     p.filter_min_consistent_views = kPaperFilterMinConsistentViews;
   }
   return p;
@@ -154,7 +155,8 @@ bool DvpPatchMatchOptions::NeedsLabels() const {
 }
 
 bool DvpPatchMatchOptions::NeedsPriorDepth() const {
-  return InitFromPriorDepth() || ToKernelParams().planar_prior_weight > 0;
+  const KernelParams p = ToKernelParams();
+  return InitFromPriorDepth() || p.planar_prior_weight > 0 || p.depth_range_from_prior;
 }
 
 bool DvpPatchMatchOptions::InitFromPriorDepth() const {
@@ -167,6 +169,7 @@ DvpPatchMatchOptions DvpPatchMatchOptions::WithoutPriors() const {
   options.kernel.edge_aligned_anchors = false;
   options.kernel.area_aware_patches = false;
   options.kernel.planar_prior_weight = 0.0f;
+  options.kernel.depth_range_from_prior = false;
   return options;
 }
 

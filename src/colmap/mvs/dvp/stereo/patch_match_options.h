@@ -69,7 +69,8 @@ struct DvpPatchMatchOptions {
 
   // The paper's configuration, one switch away from the defaults: every
   // component of ours beyond the paper off (init_from_prior_depth,
-  // anchor_area_fallback, area_aware_patches, planar_prior_weight) and the
+  // anchor_area_fallback, area_aware_patches, planar_prior_weight,
+  // depth_range_from_prior) and the
   // filter as the paper's code has it (filter_min_num_consistent 1),
   // whatever those options say.
   bool paper_configuration = false;
@@ -94,7 +95,7 @@ struct DvpPatchMatchOptions {
 
   // Which prior maps a run reads: the labels (edge-aligned anchors,
   // area-aware patches, the planar prior) and the aligned monocular depth
-  // (init_from_prior_depth, the planar prior).
+  // (init_from_prior_depth, the planar prior, depth_range_from_prior).
   bool NeedsLabels() const;
   bool NeedsPriorDepth() const;
   // init_from_prior_depth unless paper_configuration.

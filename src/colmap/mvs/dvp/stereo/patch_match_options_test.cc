@@ -91,11 +91,11 @@ TEST(DvpPatchMatchOptions, PaperConfigurationTurnsOurComponentsOff) {
   EXPECT_TRUE(options.NeedsLabels());
   EXPECT_TRUE(options.NeedsPriorDepth());
   KernelParams p = options.ToKernelParams();
-  EXPECT_TRUE(p.anchor_area_fallback && p.area_aware_patches);
+  EXPECT_TRUE(p.anchor_area_fallback && p.area_aware_patches && p.depth_range_from_prior);
   EXPECT_EQ(p.planar_prior_weight, 0.2f);
   options.paper_configuration = true;
   p = options.ToKernelParams();
-  EXPECT_FALSE(p.anchor_area_fallback || p.area_aware_patches);
+  EXPECT_FALSE(p.anchor_area_fallback || p.area_aware_patches || p.depth_range_from_prior);
   EXPECT_EQ(p.planar_prior_weight, 0.0f);
   EXPECT_EQ(p.filter_min_consistent_views, 1);
   EXPECT_FALSE(options.InitFromPriorDepth());

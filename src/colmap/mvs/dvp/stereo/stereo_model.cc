@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "colmap/geometry/triangulation.h"
+#include "colmap/mvs/dvp/stereo/depth_range.h"
 #include "colmap/math/math.h"
 #include "colmap/util/logging.h"
 #include "colmap/util/misc.h"
@@ -19,21 +20,6 @@ namespace {
 // The percentile of a pair's triangulation angles that `__auto__` ranks
 // source images by, as COLMAP's patch_match_stereo does.
 constexpr float kTriangulationAnglePercentile = 75.0f;
-
-// mvs::Model::ComputeDepthRanges for one image's depths: the 1st and 99th
-// percentiles, stretched by a quarter.
-std::pair<float, float> DepthRange(std::vector<float>* depths) {
-  if (depths->empty()) return {-1.0f, -1.0f};
-  std::sort(depths->begin(), depths->end());
-  const float kMinPercentile = 0.01f;
-  const float kMaxPercentile = 0.99f;
-  std::pair<float, float> range((*depths)[depths->size() * kMinPercentile],
-                                (*depths)[depths->size() * kMaxPercentile]);
-  const float kStretchRatio = 0.25f;
-  range.first *= (1.0f - kStretchRatio);
-  range.second *= (1.0f + kStretchRatio);
-  return range;
-}
 
 // The inverted index of the tracks (the points of each image) is built for
 // a block of images at a time, holding at most this share of the
@@ -173,7 +159,7 @@ void StereoModel::ComputeImage(const CompactSparseModel& points, size_t r,
       if (v != static_cast<int>(r) && num_pairs[v]++ == 0) overlapping.push_back(v);
     }
   }
-  depth_ranges_[r] = DepthRange(&depths);
+  depth_ranges_[r] = StretchedDepthRange(&depths);
 
   std::sort(overlapping.begin(), overlapping.end());
   size_t total = 0;
