@@ -72,6 +72,9 @@ constexpr float kPlanarPriorNormalSigmaDeg = 15.0f;
 // The final filter's consistent-view minimum of the paper's code (APD-MVS),
 // kept by DvpPatchMatchOptions::paper_configuration.
 constexpr int kPaperFilterMinConsistentViews = 1;
+// The final filter's cost limit of the paper's configuration (this
+// project's value before the suite chose 1.5).
+constexpr float kPaperFilterMaxCost = 0.8f;
 
 // Every parameter of a pass and its default, the single home of both: the
 // command's --DvpPatchMatchStereo.<name> options bind to these fields
@@ -170,7 +173,11 @@ struct KernelParams {
   float geom_max_error = 3.0f;  // [geom_consistency_max_cost]
 
   // Final filter.
-  float filter_max_cost = 0.8f;
+  // The cost includes the geometric term, and a textureless pixel's NCC is
+  // noise, so 0.8 dropped right depth that the consistency check keeps;
+  // 1.5 scored higher on all ten scenes of the CPU suite (benchmark/
+  // RESULTS.md, 17 December, second session).
+  float filter_max_cost = 1.5f;
   float filter_max_reproj_error = 1.0f;  // [filter_geom_consistency_max_error]
   float filter_max_rel_depth_diff = 0.01f;
   int filter_min_consistent_views = kPaperFilterMinConsistentViews;   // [filter_min_num_consistent]

@@ -144,6 +144,7 @@ KernelParams DvpPatchMatchOptions::ToKernelParams() const {
     p.planar_prior_weight = 0.0f;
     p.depth_range_from_prior = false;
     p.filter_min_consistent_views = kPaperFilterMinConsistentViews;
+    p.filter_max_cost = kPaperFilterMaxCost;
   }
   return p;
 }

@@ -70,9 +70,9 @@ struct DvpPatchMatchOptions {
   // The paper's configuration, one switch away from the defaults: every
   // component of ours beyond the paper off (init_from_prior_depth,
   // anchor_area_fallback, area_aware_patches, planar_prior_weight,
-  // depth_range_from_prior) and the
-  // filter as the paper's code has it (filter_min_num_consistent 1),
-  // whatever those options say.
+  // depth_range_from_prior) and the final filter as it was before the
+  // suite chose ours (filter_min_num_consistent 1, as the paper's code
+  // has it, and filter_max_cost 0.8), whatever those options say.
   bool paper_configuration = false;
 
   // Every other option: the parameters of a pass, with their defaults.

@@ -98,6 +98,8 @@ TEST(DvpPatchMatchOptions, PaperConfigurationTurnsOurComponentsOff) {
   EXPECT_FALSE(p.anchor_area_fallback || p.area_aware_patches || p.depth_range_from_prior);
   EXPECT_EQ(p.planar_prior_weight, 0.0f);
   EXPECT_EQ(p.filter_min_consistent_views, 1);
+  EXPECT_EQ(p.filter_max_cost, kPaperFilterMaxCost);
+  EXPECT_NE(options.kernel.filter_max_cost, kPaperFilterMaxCost);
   EXPECT_FALSE(options.InitFromPriorDepth());
   // The paper's own components stay as the options say.
   EXPECT_TRUE(p.edge_aligned_anchors && p.visibility_aware_anchors);
