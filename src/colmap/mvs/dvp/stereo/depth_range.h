@@ -6,8 +6,8 @@
 // wall at close range (the suite's failure (a)) has its points on the
 // furniture behind, so the wall lies in front of COLMAP's range. Random
 // hypotheses never reach it, and a start from the coarse depth there is
-// thrown away as out of range (measured on furnished_a, view 4: the near
-// half of a side wall, 0.7 to 1.5 m, against a range from 1.5 m).
+// thrown away as out of range (traced on furnished_a, view 4: a side wall
+// at 0.7 to 1.5 m, whose area plane at 0.97 m fell below the range).
 #pragma once
 
 #include <utility>
