@@ -213,14 +213,25 @@ def kill_when(ws, extra, condition):
         time.sleep(0.001)
     p.send_signal(signal.SIGKILL)
     p.wait()
-    expect(p.returncode == -signal.SIGKILL, "the run finished before the kill point")
+    if p.returncode != -signal.SIGKILL:
+        raise MissedKillPoint()
     states = sorted(x.name for x in (ws / "stereo" / "dvp_resume").glob("*.bin"))
     written = sorted(maps(ws))
     return f"{len(states)} pass states ({', '.join(states)}), {len(written)} maps"
 
 
+class MissedKillPoint(Exception):
+    """The run finished before the poller saw the kill point: a short pass on a
+    loaded machine can come and go between two polls."""
+
+
 def has(pattern):
-    return lambda ws: any((ws / "stereo").glob(pattern))
+    def holds(ws):
+        try:
+            return any((ws / "stereo").glob(pattern))
+        except FileNotFoundError:  # the run removed dvp_resume/ mid-glob
+            return False
+    return holds
 
 
 # --- the catalogue -----------------------------------------------------------
@@ -395,9 +406,23 @@ def ex_resume_corrupt_edges():
 KILLS = []
 
 
+KILL_ATTEMPTS = 4
+
+
+def killed_in_fresh(name, *kills):
+    """A fresh workspace `name` with each (extra, condition) kill applied in
+    turn; starts over when a kill point is missed. Returns (ws, wheres)."""
+    for attempt in range(KILL_ATTEMPTS):
+        ws = fresh(name)
+        try:
+            return ws, [kill_when(ws, extra, condition) for extra, condition in kills]
+        except MissedKillPoint:
+            pass
+    raise CaseFailure(f"the run finished before the kill point, {KILL_ATTEMPTS} times")
+
+
 def kill_and_resume(name, condition, extra=(), reference=None):
-    ws = fresh(name)
-    where = kill_when(ws, extra, condition)
+    ws, (where,) = killed_in_fresh(name, (extra, condition))
     rc, out = pm(ws, *extra)
     expect_rc(rc, True, out)
     expect_names(out, "Resuming an interrupted run at pass")
@@ -424,9 +449,8 @@ def pm_kill_after_first_geometric_maps():
 
 @case
 def pm_kill_twice_in_geometric_passes():
-    ws = fresh("kill_twice")
-    first = kill_when(ws, (), has("dvp_resume/*.pass1.bin"))
-    second = kill_when(ws, (), has("depth_maps/*.geometric.bin"))
+    ws, (first, second) = killed_in_fresh(
+        "kill_twice", ((), has("dvp_resume/*.pass1.bin")), ((), has("depth_maps/*.geometric.bin")))
     rc, out = pm(ws)
     expect_rc(rc, True, out)
     same = expect_reference_maps(ws, REFERENCE, out)
