@@ -70,6 +70,14 @@ class SuiteFileTest(unittest.TestCase):
         self.assertGreaterEqual(sum(s.kind == "gen" for s in scenes), 8)
         self.assertEqual(sum(s.kind == "real" for s in scenes), 3)
 
+    def test_holdout_suite_is_the_default_kinds_with_unseen_seeds(self):
+        def seeds(scenes):
+            return {s.name: s.args[s.args.index("--seed") + 1] for s in scenes
+                    if s.kind == "gen"}
+        default, holdout = seeds(rs.read_suite("default")), seeds(rs.read_suite("holdout"))
+        self.assertEqual(set(holdout), set(default))
+        self.assertFalse(set(holdout.values()) & set(default.values()))
+
 
 class BootstrapTest(unittest.TestCase):
     def test_without_mono_depth_a_first_run_feeds_the_prior(self):
