@@ -161,6 +161,8 @@ def scene_metrics(result, kind):
         metrics["f1_wide"] = rb.metric_at(evaluation, "f1", WIDE)
         metrics["textureless"] = rb.metric_at(
             evaluation, "textureless_completeness", HEADLINE)
+        depth_mean = ((evaluation or {}).get("depth_maps") or {}).get("mean") or {}
+        metrics["fattening"] = depth_mean.get("edge_fattening")
     else:
         mean = ((evaluation or {}).get("consistency") or {}).get("mean") or {}
         metrics["coverage"] = mean.get("coverage")
@@ -206,8 +208,8 @@ def generated_section(scenes, table, baseline):
         return [], {}
     names = method_names({n: table[n] for n in gen})
     header = ["scene", "method", "F1 2 cm", "F1 10 cm",
-              "textureless comp 2 cm", "F1 2 cm − %s" % baseline,
-              "kernel s", "peak GPU MiB"]
+              "textureless comp 2 cm", "fattened at edges %",
+              "F1 2 cm − %s" % baseline, "kernel s", "peak GPU MiB"]
     rows = []
     for scene in gen:
         base = table[scene].get(baseline, {})
@@ -218,7 +220,7 @@ def generated_section(scenes, table, baseline):
             delta = (m["f1"] - base["f1"]) if (
                 m.get("f1") is not None and base.get("f1") is not None) else None
             rows.append([scene, name, fmt(m["f1"]), fmt(m["f1_wide"]),
-                         fmt(m["textureless"]),
+                         fmt(m["textureless"]), fmt(m.get("fattening"), 1),
                          fmt(delta) if name != baseline else "",
                          fmt(m["kernel_seconds"], 1),
                          fmt(m["peak_gpu_mib"], 0)])
@@ -242,18 +244,20 @@ def generated_section(scenes, table, baseline):
         mean_base_tl, _ = summarize(
             [table[s][baseline]["textureless"] for s in paired])
         mean_delta, min_delta = summarize(deltas)
+        mean_fat, _ = summarize([table[s].get(name, {}).get("fattening") for s in gen])
         ratio = (mean_paired_tl / mean_base_tl) if mean_paired_tl is not None \
             and mean_base_tl else None
         entry = {"mean_f1": summarize(f1)[0], "mean_delta_f1": mean_delta,
                  "min_delta_f1": min_delta, "mean_textureless": mean_tl,
-                 "textureless_ratio": ratio,
+                 "textureless_ratio": ratio, "mean_fattening": mean_fat,
                  "num_scenes": sum(v is not None for v in f1)}
         summary[name] = entry
         summary_rows.append([
             name, str(entry["num_scenes"]), fmt(entry["mean_f1"]),
             fmt(mean_delta) if name != baseline else "",
             fmt(min_delta) if name != baseline else "",
-            fmt(mean_tl), fmt(ratio) if name != baseline else ""])
+            fmt(mean_tl), fmt(ratio) if name != baseline else "",
+            fmt(mean_fat, 1)])
     lines = ["## Generated scenes", "",
              rb.markdown_table(header, rows),
              "### Summary over the generated scenes", "",
@@ -261,7 +265,8 @@ def generated_section(scenes, table, baseline):
                  ["method", "scenes", "mean F1 2 cm",
                   "mean F1 − %s" % baseline, "min F1 − %s" % baseline,
                   "mean textureless comp 2 cm",
-                  "textureless comp / %s" % baseline], summary_rows)]
+                  "textureless comp / %s" % baseline,
+                  "mean fattened at edges %"], summary_rows)]
     return lines, summary
 
 

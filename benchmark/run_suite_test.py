@@ -110,11 +110,12 @@ def write_results(output, scene, methods):
         {"gpu": "Fake GPU", "methods": methods}))
 
 
-def gen_method(name, f1, textureless):
+def gen_method(name, f1, textureless, fattening=None):
     return {"name": name, "status": "ok", "kernel_seconds": 1.0,
             "peak_gpu_mib": 100, "fused_points": 10, "evaluation": {
                 "cloud": {"tolerances": [0.02, 0.1], "f1": [f1, f1 + 10],
-                          "textureless_completeness": [textureless, 0]}}}
+                          "textureless_completeness": [textureless, 0]},
+                "depth_maps": {"mean": {"edge_fattening": fattening}}}}
 
 
 def real_method(name, agreement, points):
@@ -129,9 +130,9 @@ class ReportTest(unittest.TestCase):
         with tempfile.TemporaryDirectory() as tmp:
             output = Path(tmp)
             write_results(output, "a", [gen_method("stock", 20, 2),
-                                        gen_method("dvp", 40, 10)])
+                                        gen_method("dvp", 40, 10, 30.0)])
             write_results(output, "b", [gen_method("stock", 60, 4),
-                                        gen_method("dvp", 58, 2)])
+                                        gen_method("dvp", 58, 2, 50.0)])
             # A scene the method lacks leaves the ratio's pairing alone.
             write_results(output, "d", [gen_method("stock", 50, 30)])
             write_results(output, "r", [real_method("stock", 80, 1000),
@@ -147,11 +148,13 @@ class ReportTest(unittest.TestCase):
         self.assertAlmostEqual(dvp["min_delta_f1"], -2.0)
         self.assertAlmostEqual(dvp["mean_f1"], 49.0)
         self.assertAlmostEqual(dvp["textureless_ratio"], 2.0)
+        self.assertAlmostEqual(dvp["mean_fattening"], 40.0)
+        self.assertIsNone(report["generated_summary"]["stock"]["mean_fattening"])
         real = report["real_summary"]["dvp"]
         self.assertAlmostEqual(real["min_delta_agreement"], 5.0)
         self.assertAlmostEqual(real["min_points_ratio"], 0.9)
         self.assertEqual(report["missing"], ["c"])
-        self.assertIn("| a | dvp | 40.00 | 50.00 | 10.00 | 20.00 |", markdown)
+        self.assertIn("| a | dvp | 40.00 | 50.00 | 10.00 | 30.0 | 20.00 |", markdown)
         self.assertIn("| dvp | 2 | 49.00 | 9.00 | -2.00 | 6.00 | 2.00 |",
                       markdown)
         self.assertIn("- GPU: Fake GPU", markdown)

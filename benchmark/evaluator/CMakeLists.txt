@@ -8,6 +8,7 @@ add_library(dvp_eval STATIC
   cloud_metrics.h cloud_metrics.cc
   compose.h compose.cc
   depth_metrics.h depth_metrics.cc
+  edge_fattening.h edge_fattening.cc
   evaluation.h evaluation.cc
   flags.h flags.cc
   json.h json.cc
@@ -34,6 +35,7 @@ if(DVP_TESTS_ENABLED)
     SRCS
       cloud_metrics_test.cc
       depth_metrics_test.cc
+      edge_fattening_test.cc
       evaluator_test.cc
       flags_test.cc
       json_test.cc

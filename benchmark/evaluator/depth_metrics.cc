@@ -27,6 +27,7 @@ void DepthMetricsOptions::Check() const {
   for (const double tolerance : tolerances) {
     THROW_CHECK_GT(tolerance, 0.0) << "depth tolerances are positive.";
   }
+  edge.Check();
 }
 
 ViewDepthMetrics ComputeViewDepthMetrics(const std::string& name,
@@ -115,6 +116,7 @@ ViewDepthMetrics ComputeViewDepthMetrics(const std::string& name,
   }
   if (num_both > 0) metrics.mean_absolute_error = sum_error / num_both;
   if (num_angles > 0) metrics.mean_normal_error_deg = sum_angle / num_angles;
+  metrics.edge_fattening = ComputeEdgeFattening(gt_depth, estimate, options.edge);
   return metrics;
 }
 
@@ -161,6 +163,9 @@ ViewDepthMetrics AverageDepthMetrics(
       sum_angle += view.mean_normal_error_deg;
       ++num_angle_views;
     }
+    mean.edge_fattening.num_band_pixels += view.edge_fattening.num_band_pixels;
+    mean.edge_fattening.num_estimated += view.edge_fattening.num_estimated;
+    mean.edge_fattening.num_fattened += view.edge_fattening.num_fattened;
   }
   if (views.empty()) return mean;
   mean.coverage /= views.size();

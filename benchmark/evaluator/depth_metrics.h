@@ -7,9 +7,13 @@
 //   textureless_completeness[t] the same over GT-valid textureless pixels;
 //   accuracy[t]                 pixels with both a GT and an estimate, whose
 //                               estimate is within t;
-//   coverage                    GT-valid pixels that have an estimate.
+//   coverage                    GT-valid pixels that have an estimate;
+//   edge fattening              estimated background pixels beside an
+//                               occluding edge that took the foreground's
+//                               depth (edge_fattening.h).
 #pragma once
 
+#include "edge_fattening.h"
 #include "scene_io.h"
 
 #include <limits>
@@ -21,6 +25,7 @@ namespace dvp_eval {
 
 struct DepthMetricsOptions {
   std::vector<double> tolerances = {0.02, 0.10};
+  EdgeFatteningOptions edge;
   void Check() const;
 };
 
@@ -39,6 +44,8 @@ struct ViewDepthMetrics {
   // Degrees between estimated and GT normals over pixels with both; NaN
   // when either normal map is missing.
   double mean_normal_error_deg = std::numeric_limits<double>::quiet_NaN();
+  // The mean pools the views' counts, so small bands weigh little.
+  EdgeFattening edge_fattening;
 };
 
 // estimate/textureless/normal maps may be null. A null estimate gives 0

@@ -55,6 +55,9 @@ Json DepthViewToJson(const ViewDepthMetrics& view) {
   json.Set("accuracy", view.accuracy);
   json.Set("mean_absolute_error", view.mean_absolute_error);
   json.Set("mean_normal_error_deg", view.mean_normal_error_deg);
+  json.Set("edge_band_pixels", view.edge_fattening.num_band_pixels);
+  json.Set("edge_band_estimated", view.edge_fattening.num_estimated);
+  json.Set("edge_fattening", view.edge_fattening.FattenedPercent());
   return json;
 }
 

@@ -56,6 +56,10 @@ void VisitDvpPatchMatchOptionFields(Visitor&& visit) {
         "Sector without an anchor in p's area takes one from any area (ours)");
   visit("area_aware_patches", DVP_FIELD(kernel.area_aware_patches),
         "p's patch ignores samples of other homogeneous areas (ours)");
+  visit("prior_depth_patches", DVP_FIELD(kernel.prior_depth_patches),
+        "Patches ignore samples off their centre's surface in the coarse depth (ours)");
+  visit("prior_patch_tolerance", DVP_FIELD(kernel.prior_patch_tolerance),
+        "relative inverse depth");
   visit("planar_prior_weight", DVP_FIELD(kernel.planar_prior_weight),
         "Planar prior for unreliable pixels, 0 off (ours, after ACMP)");
   visit("planar_prior_depth_sigma", DVP_FIELD(kernel.planar_prior_depth_sigma), "relative depth");

@@ -12,10 +12,15 @@ namespace colmap {
 namespace mvs {
 namespace dvp {
 
-// How the patches of a pixel of this pass sample the reference image.
-DVP_HD PatchSampling ReferenceSampling(const PassContext& ctx) {
-  return MakePatchSampling(ctx.ref, ctx.params.sigma_color, ctx.params.sigma_spatial,
-                           PatchLabels(ctx));
+// How the patches of pixel (x, y) of this pass sample the reference image.
+DVP_HD PatchSampling ReferenceSampling(const PassContext& ctx, int x, int y) {
+  PatchSampling s = MakePatchSampling(ctx.ref, ctx.params.sigma_color, ctx.params.sigma_spatial,
+                                      PatchLabels(ctx));
+  const float* prior = PatchPriorDepth(ctx);
+  if (prior != nullptr) {
+    KeepPatchToPriorSurface(&s, prior, ctx.params.prior_patch_tolerance, ctx.K.fx, x, y);
+  }
+  return s;
 }
 
 // Cost of a plane in one view with a regular (non-deformable) patch.
@@ -40,7 +45,7 @@ DVP_HD bool ClassifyReliable(const PassContext& ctx, int x, int y) {
   const Plane plane = ctx.state.planes[idx];
   const uint32_t mask = ctx.state.view_masks[idx];
   if (!(plane.depth > 0) || mask == 0) return false;
-  const PatchSampling sampling = ReferenceSampling(ctx);
+  const PatchSampling sampling = ReferenceSampling(ctx, x, y);
   RefPatch patch;
   GatherRefPatch(sampling, x, y, p.patch_radius, p.patch_step, &patch, LabelAt(ctx, x, y));
   if (!patch.valid) return false;
@@ -175,7 +180,10 @@ DVP_HD bool FitAnchorPlaneRobust(const Intrinsics& K, const float* us, const flo
 // lies across a depth edge still gets an anchor from p's own area farther
 // out. (Filtering afterwards, as the paper's wording allows, left most
 // pixels with too few anchors.) A pixel on a prior boundary (label -1)
-// belongs to no area, so its anchors are not restricted.
+// belongs to no area; with prior-depth patches its anchors must lie on its
+// surface in the coarse depth instead (the patches' rule), else none.
+// Those pixels line every depth edge, and anchors on the foreground beside
+// them were what fattened the background there.
 DVP_HD void SearchAnchors(const PassContext& ctx, int x, int y) {
   const int idx = PixelIndex(ctx, x, y);
   const KernelParams& p = ctx.params;
@@ -189,6 +197,10 @@ DVP_HD void SearchAnchors(const PassContext& ctx, int x, int y) {
   const float rotation = kSector * rng.Uniform();
   const float own_label = LabelAt(ctx, x, y);
   const bool filter = p.edge_aligned_anchors && ctx.state.labels != nullptr && own_label >= 0;
+  // A pixel of no area keeps its anchors to its surface in the prior.
+  const PriorSurface surface = p.edge_aligned_anchors && !filter
+                                   ? ReferenceSampling(ctx, x, y).prior
+                                   : PriorSurface();
 
   float us[kNumAnchors], vs[kNumAnchors], ds[kNumAnchors];
   int num = 0;
@@ -224,6 +236,7 @@ DVP_HD void SearchAnchors(const PassContext& ctx, int x, int y) {
               any_y = ay;
             }
             if (filter && LabelAt(ctx, ax, ay) != own_label) continue;  // s in R_p
+            if (OffPriorSurface(surface, ax, ay)) continue;
             if (ctx.state.costs[a] < best_cost) {
               best_cost = ctx.state.costs[a];
               best_x = ax;

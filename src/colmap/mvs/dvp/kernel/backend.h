@@ -36,6 +36,9 @@ struct PassProblem {
   // Per pixel, its area's monocular plane (depth <= 0: none); nullptr or
   // empty: no planar prior from the monocular depth.
   const std::vector<Plane>* area_planes = nullptr;
+  // 1 / the prior's coarse depth at the reference's size (<= 0: none), for
+  // prior-depth patches; nullptr or empty: none.
+  const HostImage* prior_inverse_depth = nullptr;
   // Initial planes (size width * height); ignored when random_init.
   const std::vector<Plane>* init_planes = nullptr;
   bool random_init = true;

@@ -72,6 +72,12 @@ class CpuExecutor {
       }
       ctx_.state.area_planes = problem.area_planes->data();
     }
+    if (problem.prior_inverse_depth != nullptr && !problem.prior_inverse_depth->Empty()) {
+      if (problem.prior_inverse_depth->data.size() != static_cast<size_t>(ref.width) * ref.height) {
+        throw std::invalid_argument("prior inverse depth size");
+      }
+      ctx_.state.prior_inverse_depth = problem.prior_inverse_depth->data.data();
+    }
   }
 
   void Init(const KernelParams& params, bool random_init) {

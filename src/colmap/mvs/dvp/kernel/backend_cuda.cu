@@ -143,6 +143,14 @@ class CudaExecutor {
       area_planes_.Upload(problem.area_planes->data(), n);
       ctx_.state.area_planes = area_planes_.get();
     }
+    if (problem.prior_inverse_depth != nullptr && !problem.prior_inverse_depth->Empty()) {
+      if (problem.prior_inverse_depth->data.size() != n) {
+        throw std::invalid_argument("prior inverse depth size");
+      }
+      prior_inverse_depth_.Allocate(n);
+      prior_inverse_depth_.Upload(problem.prior_inverse_depth->data.data(), n);
+      ctx_.state.prior_inverse_depth = prior_inverse_depth_.get();
+    }
 
     const size_t num_views = problem.sources.size();
     src_images_.resize(num_views);
@@ -224,7 +232,8 @@ class CudaExecutor {
     size_t bytes = ref_.bytes() + planes_.bytes() + costs_.bytes() + masks_.bytes() +
                    reliable_.bytes() + anchors_.bytes() + anchor_masks_.bytes() +
                    num_anchors_.bytes() + anchor_planes_.bytes() + depth_.bytes() +
-                   labels_.bytes() + area_planes_.bytes() + views_.bytes();
+                   labels_.bytes() + area_planes_.bytes() + prior_inverse_depth_.bytes() +
+                   views_.bytes();
     for (const auto& b : src_images_) bytes += b ? b->bytes() : 0;
     for (const auto& b : src_depths_) bytes += b ? b->bytes() : 0;
     return bytes;
@@ -265,6 +274,7 @@ class CudaExecutor {
   DeviceBuffer<float> depth_;
   DeviceBuffer<float> labels_;
   DeviceBuffer<Plane> area_planes_;
+  DeviceBuffer<float> prior_inverse_depth_;
   DeviceBuffer<SourceView> views_;
   std::vector<std::unique_ptr<DeviceBuffer<float>>> src_images_;
   std::vector<std::unique_ptr<DeviceBuffer<float>>> src_depths_;

@@ -17,6 +17,7 @@
 #include <cstdint>
 
 #include "colmap/mvs/dvp/kernel/pixel_math.h"
+#include "colmap/mvs/dvp/kernel/prior_surface.h"
 
 namespace colmap {
 namespace mvs {
@@ -36,6 +37,9 @@ struct PatchSampling {
   ImageView ref;
   float inv_2sc2 = 0, inv_2ss2 = 0;
   const float* labels = nullptr;
+  // Prior-depth patches: the surface of the pixel being updated, which its
+  // own patch keeps to (prior.w == nullptr: off).
+  PriorSurface prior;
 };
 
 DVP_HD PatchSampling MakePatchSampling(const ImageView& ref, float sigma_color,
@@ -48,6 +52,16 @@ DVP_HD PatchSampling MakePatchSampling(const ImageView& ref, float sigma_color,
   return s;
 }
 
+// Prior-depth patches for the pixel (x, y): its own patch will keep to its
+// surface in the coarse inverse depth w (ref's size).
+DVP_HD void KeepPatchToPriorSurface(PatchSampling* s, const float* w, float tolerance, float fx,
+                                    int x, int y) {
+  s->prior.w = w;
+  s->prior.width = s->ref.width;
+  s->prior.tolerance = tolerance;
+  SetSurfaceCentre(&s->prior, s->ref.height, x, y, kMaxSurfaceTan / fx);
+}
+
 struct RefPatch {
   int x = 0, y = 0;  // patch centre (integer pixel)
   int16_t n1 = 0;    // samples per row (and per column)
@@ -57,6 +71,9 @@ struct RefPatch {
   // (label >= 0 and != label) weigh nothing, so a plain pixel beside an
   // occluding edge does not borrow the foreground's texture.
   float label = -1.0f;
+  // Prior-depth patches: the patch is the sampling's prior centre's own and
+  // keeps to its surface.
+  bool on_prior_surface = false;
   float centre = 0;  // intensity at the centre, for the colour weight
   float sum_w = 0;
   float mean = 0;
@@ -73,13 +90,15 @@ DVP_HD float RefSample(const PatchSampling& s, const RefPatch& patch, int ox, in
     const float l = s.labels[py * s.ref.width + px];
     if (l >= 0 && l != patch.label) return 0.0f;
   }
+  if (patch.on_prior_surface && OffPriorSurface(s.prior, px, py)) return 0.0f;
   *r = At(s.ref, px, py);
   const float dc = *r - patch.centre;
   return expf(-dc * dc * s.inv_2sc2 - static_cast<float>(ox * ox + oy * oy) * s.inv_2ss2);
 }
 
 // Prepares the patch centred at integer pixel (x, y); with the sampling's
-// labels, only samples of area `label` (and of no area) count.
+// labels, only samples of area `label` (and of no area) count, and with its
+// prior surface centred here only samples on that surface.
 DVP_HD void GatherRefPatch(const PatchSampling& s, int x, int y, int radius, int step,
                            RefPatch* patch, float label = -1.0f) {
   const int k_max = radius / step;
@@ -94,6 +113,7 @@ DVP_HD void GatherRefPatch(const PatchSampling& s, int x, int y, int radius, int
     return;
   }
   patch->centre = At(s.ref, x, y);
+  patch->on_prior_surface = s.prior.w0 > 0 && x == s.prior.x && y == s.prior.y;
   float sw = 0, swr = 0, swrr = 0;
   int num = 0;
   for (int iy = 0; iy < patch->n1; ++iy) {

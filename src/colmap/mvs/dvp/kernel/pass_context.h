@@ -51,6 +51,9 @@ struct PixelState {
   // The plane of each pixel's homogeneous area in the aligned monocular
   // depth (depth <= 0: none), nullptr when the planar prior is off.
   const Plane* area_planes = nullptr;
+  // 1 / the prior's coarse depth at this scale (<= 0: none), nullptr when
+  // prior-depth patches are off.
+  const float* prior_inverse_depth = nullptr;
 };
 
 // Policies for an anchor whose patch leaves a source image. The default is
@@ -127,6 +130,14 @@ struct KernelParams {
   // A pixel's own patch ignores samples of other homogeneous areas (ours:
   // the depth-edge prior applied to the patch as well as to the anchors).
   bool area_aware_patches = false;
+  // A pixel's own patch ignores samples that the prior's coarse depth puts
+  // off its surface: more than prior_patch_tolerance (relative inverse
+  // depth) from its coarse inverse depth extended by the gentler one-sided
+  // slope; and a pixel of no area takes only anchors on that surface (ours,
+  // kernel/prior_surface.h). Against foreground fattening where the labels
+  // cannot help: they leave the pixels along a depth edge without an area.
+  bool prior_depth_patches = false;
+  float prior_patch_tolerance = 0.1f;
 
   // Planar prior (ours, after ACMP): an unreliable pixel's hypotheses pay
   // planar_prior_weight * (1 - exp(-e^2 / 2)) for their distance e from the
@@ -211,6 +222,11 @@ DVP_HD float LabelAt(const PassContext& ctx, int x, int y) {
 // The labels that pixel (x, y)'s own patch is confined to, or nullptr.
 DVP_HD const float* PatchLabels(const PassContext& ctx) {
   return ctx.params.area_aware_patches ? ctx.state.labels : nullptr;
+}
+
+// The coarse inverse depth that every patch keeps to, or nullptr.
+DVP_HD const float* PatchPriorDepth(const PassContext& ctx) {
+  return ctx.params.prior_depth_patches ? ctx.state.prior_inverse_depth : nullptr;
 }
 
 // Random streams: one per (pass, iteration, step kind).

@@ -48,7 +48,7 @@ DVP_HD void GatherPatchSet(const PassContext& ctx, int x, int y, const Plane& cu
   const KernelParams& p = ctx.params;
   const int idx = PixelIndex(ctx, x, y);
   const int num_anchors = p.use_anchors ? ctx.state.num_anchors[idx] : 0;
-  ps->sampling = ReferenceSampling(ctx);
+  ps->sampling = ReferenceSampling(ctx, x, y);
   ps->deformable = IsDeformable(p, ctx.state.reliable[idx], num_anchors);
   if (!ps->deformable) {
     ps->num_anchors = 0;

@@ -23,7 +23,7 @@ constexpr int kStateChannels = 4;  // depth, n.x, n.y, n.z
 // color, geometric), which the schedule fixes.
 void DescribeKernelParams(const KernelParams& k, std::ostream* out) {
   // A new field must be added here too, or a resume could mix runs.
-  static_assert(sizeof(KernelParams) == 180, "describe the new KernelParams field below");
+  static_assert(sizeof(KernelParams) == 184, "describe the new KernelParams field below");
 #define DVP_FIELD(name) *out << #name << "=" << k.name << "\n"
   DVP_FIELD(seed); DVP_FIELD(num_iterations); DVP_FIELD(depth_min); DVP_FIELD(depth_max);
   DVP_FIELD(depth_range_from_prior);
@@ -32,6 +32,7 @@ void DescribeKernelParams(const KernelParams& k, std::ostream* out) {
   DVP_FIELD(centre_patch_step); DVP_FIELD(anchor_patch_step); DVP_FIELD(lambda);
   DVP_FIELD(min_anchors); DVP_FIELD(anchor_max_radius); DVP_FIELD(anchor_outside_source);
   DVP_FIELD(anchor_tries); DVP_FIELD(anchor_area_fallback); DVP_FIELD(area_aware_patches);
+  DVP_FIELD(prior_depth_patches); DVP_FIELD(prior_patch_tolerance);
   DVP_FIELD(planar_prior_weight); DVP_FIELD(planar_prior_depth_sigma);
   DVP_FIELD(planar_prior_normal_sigma); DVP_FIELD(reliability_samples);
   DVP_FIELD(reliability_range); DVP_FIELD(reliable_max_cost); DVP_FIELD(reliable_margin);

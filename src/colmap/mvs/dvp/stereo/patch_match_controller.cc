@@ -63,6 +63,12 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// 1 / depth where the depth is positive, else 0.
+HostImage InverseDepth(HostImage depth) {
+  for (float& d : depth.data) d = d > 0 ? 1.0f / d : 0.0f;
+  return depth;
+}
+
 }  // namespace
 
 MapType DvpPatchMatchController::MapTypeOf(const Pass& pass) {
@@ -525,6 +531,12 @@ void DvpPatchMatchController::ProcessProblem(size_t worker, size_t problem_idx,
         labels, ResampleNearest(ref.prior_depth, rs.gray.width, rs.gray.height), rs.K,
         AreaPlaneOptions());
     pp.area_planes = &area_planes;
+  }
+  HostImage prior_inverse_depth;
+  if (pp.params.prior_depth_patches && !ref.prior_depth.Empty()) {
+    prior_inverse_depth = InverseDepth(
+        ResampleNearest(ref.prior_depth, rs.gray.width, rs.gray.height));
+    pp.prior_inverse_depth = &prior_inverse_depth;
   }
   const std::vector<Plane> init = InitialPlanes(problem_idx, pass, ref, &pp.random_init);
   pp.init_planes = &init;

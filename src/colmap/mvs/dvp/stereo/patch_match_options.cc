@@ -96,6 +96,7 @@ void DvpPatchMatchOptions::Check() const {
   CheckRange("normal_perturbation_deg", normal_perturbation_deg, 0.0, 90.0);
   CheckRange("planar_prior_weight", kernel.planar_prior_weight, 0.0f, 10.0f);
   CheckRange("planar_prior_depth_sigma", kernel.planar_prior_depth_sigma, 1e-4f, 1.0f);
+  CheckRange("prior_patch_tolerance", kernel.prior_patch_tolerance, 1e-3f, 10.0f);
   CheckRange("planar_prior_normal_sigma_deg", planar_prior_normal_sigma_deg, 0.1, 90.0);
   CheckKernelParams(kernel);
   CheckRange("pass", pass, -1, 1000);
@@ -141,6 +142,7 @@ KernelParams DvpPatchMatchOptions::ToKernelParams() const {
   if (paper_configuration) {
     p.anchor_area_fallback = false;
     p.area_aware_patches = false;
+    p.prior_depth_patches = false;
     p.planar_prior_weight = 0.0f;
     p.depth_range_from_prior = false;
     p.filter_min_consistent_views = kPaperFilterMinConsistentViews;
@@ -157,7 +159,8 @@ bool DvpPatchMatchOptions::NeedsLabels() const {
 
 bool DvpPatchMatchOptions::NeedsPriorDepth() const {
   const KernelParams p = ToKernelParams();
-  return InitFromPriorDepth() || p.planar_prior_weight > 0 || p.depth_range_from_prior;
+  return InitFromPriorDepth() || p.planar_prior_weight > 0 || p.depth_range_from_prior ||
+         p.prior_depth_patches;
 }
 
 bool DvpPatchMatchOptions::InitFromPriorDepth() const {
@@ -169,6 +172,7 @@ DvpPatchMatchOptions DvpPatchMatchOptions::WithoutPriors() const {
   options.init_from_prior_depth = false;
   options.kernel.edge_aligned_anchors = false;
   options.kernel.area_aware_patches = false;
+  options.kernel.prior_depth_patches = false;
   options.kernel.planar_prior_weight = 0.0f;
   options.kernel.depth_range_from_prior = false;
   return options;

@@ -69,8 +69,8 @@ struct DvpPatchMatchOptions {
 
   // The paper's configuration, one switch away from the defaults: every
   // component of ours beyond the paper off (init_from_prior_depth,
-  // anchor_area_fallback, area_aware_patches, planar_prior_weight,
-  // depth_range_from_prior) and the final filter as it was before the
+  // anchor_area_fallback, area_aware_patches, prior_depth_patches,
+  // planar_prior_weight, depth_range_from_prior) and the final filter as it was before the
   // suite chose ours (filter_min_num_consistent 1, as the paper's code
   // has it, and filter_max_cost 0.8), whatever those options say.
   bool paper_configuration = false;
@@ -95,7 +95,8 @@ struct DvpPatchMatchOptions {
 
   // Which prior maps a run reads: the labels (edge-aligned anchors,
   // area-aware patches, the planar prior) and the aligned monocular depth
-  // (init_from_prior_depth, the planar prior, depth_range_from_prior).
+  // (init_from_prior_depth, the planar prior, depth_range_from_prior,
+  // prior_depth_patches).
   bool NeedsLabels() const;
   bool NeedsPriorDepth() const;
   // init_from_prior_depth unless paper_configuration.

@@ -71,6 +71,7 @@ TEST(DvpPatchMatchOptions, WithoutPriorsReadsNoPriorMap) {
   DvpPatchMatchOptions options;
   options.kernel.area_aware_patches = true;
   options.kernel.anchor_area_fallback = true;
+  options.kernel.prior_depth_patches = true;
   ASSERT_TRUE(options.NeedsLabels() && options.NeedsPriorDepth());
   const DvpPatchMatchOptions without = options.WithoutPriors();
   EXPECT_FALSE(without.NeedsLabels());
@@ -84,6 +85,7 @@ TEST(DvpPatchMatchOptions, PaperConfigurationTurnsOurComponentsOff) {
   DvpPatchMatchOptions options;
   options.kernel.anchor_area_fallback = true;
   options.kernel.area_aware_patches = true;
+  options.kernel.prior_depth_patches = true;
   options.kernel.planar_prior_weight = 0.2f;
   options.kernel.filter_min_consistent_views = 2;
   options.init_from_prior_depth = true;
@@ -95,7 +97,8 @@ TEST(DvpPatchMatchOptions, PaperConfigurationTurnsOurComponentsOff) {
   EXPECT_EQ(p.planar_prior_weight, 0.2f);
   options.paper_configuration = true;
   p = options.ToKernelParams();
-  EXPECT_FALSE(p.anchor_area_fallback || p.area_aware_patches || p.depth_range_from_prior);
+  EXPECT_FALSE(p.anchor_area_fallback || p.area_aware_patches || p.depth_range_from_prior ||
+               p.prior_depth_patches);
   EXPECT_EQ(p.planar_prior_weight, 0.0f);
   EXPECT_EQ(p.filter_min_consistent_views, 1);
   EXPECT_EQ(p.filter_max_cost, kPaperFilterMaxCost);
