@@ -67,13 +67,14 @@ struct RefPatch {
   int16_t n1 = 0;    // samples per row (and per column)
   int16_t step = 1;  // pixels between samples
   bool valid = false;  // false: textureless or outside the image
+  // Prior-depth patches: the patch is the sampling's prior centre's own and
+  // keeps to its surface. (Beside `valid`, in its padding: nine patches sit
+  // in the update kernel's stack frame.)
+  bool on_prior_surface = false;
   // Area-aware patches: with labels, samples of another homogeneous area
   // (label >= 0 and != label) weigh nothing, so a plain pixel beside an
   // occluding edge does not borrow the foreground's texture.
   float label = -1.0f;
-  // Prior-depth patches: the patch is the sampling's prior centre's own and
-  // keeps to its surface.
-  bool on_prior_surface = false;
   float centre = 0;  // intensity at the centre, for the colour weight
   float sum_w = 0;
   float mean = 0;
