@@ -16,10 +16,6 @@ double Percent(const size_t count, const size_t total) {
   return total == 0 ? 0.0 : 100.0 * count / total;
 }
 
-bool IsValidDepth(const float depth) {
-  return depth > 0.0f && std::isfinite(depth);
-}
-
 }  // namespace
 
 void DepthMetricsOptions::Check() const {

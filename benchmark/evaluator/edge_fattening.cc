@@ -10,8 +10,6 @@ namespace colmap {
 namespace dvp_eval {
 namespace {
 
-bool IsValidDepth(const float depth) { return depth > 0.0f && std::isfinite(depth); }
-
 // The nearest valid GT depth within the disc around (row, col), or +inf.
 float NearestDepthAround(const FloatMap& gt, int row, int col, int radius) {
   const int width = static_cast<int>(gt.GetWidth());

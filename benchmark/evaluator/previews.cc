@@ -13,10 +13,6 @@ namespace {
 const BitmapColor<uint8_t> kNoEstimate(0, 0, 0);
 const BitmapColor<uint8_t> kNoGroundTruth(48, 48, 48);
 
-bool IsValidDepth(const float depth) {
-  return depth > 0.0f && std::isfinite(depth);
-}
-
 // Tile pixel -> map pixel, by pixel centres.
 int MapCoordinate(const int tile_coordinate,
                   const int tile_size,

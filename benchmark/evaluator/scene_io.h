@@ -8,6 +8,7 @@
 #include "colmap/scene/camera.h"
 #include "colmap/geometry/rigid3.h"
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -82,6 +83,9 @@ FloatMap ReadFloatMap(const std::string& path);
 
 // 8-bit grey PNG; nullopt if absent.
 std::optional<ByteMap> ReadMaskIfExists(const std::string& path);
+
+// A depth the maps count: positive and finite (0 marks no depth).
+inline bool IsValidDepth(const float depth) { return depth > 0.0f && std::isfinite(depth); }
 
 // Nearest sample of `map` for pixel (col, row) of a grid of width x height
 // covering the same view, in the pixel convention of View.

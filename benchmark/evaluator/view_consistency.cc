@@ -11,10 +11,6 @@ namespace colmap {
 namespace dvp_eval {
 namespace {
 
-bool IsValidDepth(const float depth) {
-  return depth > 0.0f && std::isfinite(depth);
-}
-
 // Whether the depth at (col, row) of `ref` survives the round trip through
 // `source` (both views already sized to their maps).
 bool AgreesWith(const View& ref,
