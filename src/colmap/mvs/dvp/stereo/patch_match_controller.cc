@@ -525,17 +525,19 @@ void DvpPatchMatchController::ProcessProblem(size_t worker, size_t problem_idx,
     pp.sources.push_back(ps);
   }
   pp.params = ProblemParams(problem, pass, ref);
+  const bool wants_area_planes = pp.params.planar_prior_weight > 0 && !labels.Empty();
+  HostImage prior_depth;  // at this scale, for the components that read it
+  if ((wants_area_planes || pp.params.prior_depth_patches) && !ref.prior_depth.Empty()) {
+    prior_depth = ResampleNearest(ref.prior_depth, rs.gray.width, rs.gray.height);
+  }
   std::vector<Plane> area_planes;
-  if (pp.params.planar_prior_weight > 0 && !labels.Empty() && !ref.prior_depth.Empty()) {
-    area_planes = AreaPriorPlanes(
-        labels, ResampleNearest(ref.prior_depth, rs.gray.width, rs.gray.height), rs.K,
-        AreaPlaneOptions());
+  if (wants_area_planes && !prior_depth.Empty()) {
+    area_planes = AreaPriorPlanes(labels, prior_depth, rs.K, AreaPlaneOptions());
     pp.area_planes = &area_planes;
   }
   HostImage prior_inverse_depth;
-  if (pp.params.prior_depth_patches && !ref.prior_depth.Empty()) {
-    prior_inverse_depth = InverseDepth(
-        ResampleNearest(ref.prior_depth, rs.gray.width, rs.gray.height));
+  if (pp.params.prior_depth_patches && !prior_depth.Empty()) {
+    prior_inverse_depth = InverseDepth(std::move(prior_depth));
     pp.prior_inverse_depth = &prior_inverse_depth;
   }
   const std::vector<Plane> init = InitialPlanes(problem_idx, pass, ref, &pp.random_init);
