@@ -25,6 +25,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import run_benchmark as rb  # noqa: E402
+import stock_baselines  # noqa: E402
 
 SUITE_DIR = Path(__file__).resolve().parent / "suites"
 KINDS = ("gen", "real")
@@ -83,6 +84,11 @@ def read_suite(path):
     return scenes
 
 
+def suite_name(suite):
+    """The name baselines are filed under: the suite file's stem."""
+    return Path(suite).stem
+
+
 def scene_path(scene, args):
     if scene.kind == "real":
         path = Path(scene.args[0])
@@ -131,6 +137,11 @@ def run_scene(scene, args):
     if scene.kind == "gen" and render_scene(scene, path, args) != 0:
         return 1
     argv = benchmark_argv(scene, path, args)
+    if args.dry_run and not (path / "stereo").is_dir():
+        # Not rendered (a dry run renders nothing): the runner would refuse it.
+        print("== %s: run_benchmark.py %s" % (scene.name, " ".join(argv)),
+              flush=True)
+        return 0
     if args.jobs <= 1:
         return rb.main(argv)
     log = args.output / "logs" / ("%s.log" % scene.name)
@@ -170,15 +181,25 @@ def scene_metrics(result, kind):
     return metrics
 
 
-def collect(scenes, output):
-    """{scene name: {method name: metrics}}, in suite order."""
+def collect(scenes, output, lookup=None, scene_dirs=None):
+    """{scene name: {method name: metrics}}, in suite order. Where stock
+    has no result of its own (no GPU here), lookup supplies its recorded
+    one for the scene rendered at scene_dirs[name], if still valid."""
     table = {}
     for scene in scenes:
         report = load_results(output, scene)
-        if report is None:
-            continue
-        table[scene.name] = {m["name"]: scene_metrics(m, scene.kind)
-                             for m in report.get("methods", [])}
+        methods = {} if report is None else {
+            m["name"]: scene_metrics(m, scene.kind)
+            for m in report.get("methods", [])}
+        if lookup is not None and scene.kind == "gen" and \
+                (methods.get(stock_baselines.METHOD) or {}).get("f1") is None:
+            record = lookup.find(scene.name, scene_dirs[scene.name])
+            if record is not None:
+                methods = dict(methods)
+                methods[stock_baselines.METHOD] = scene_metrics(
+                    stock_baselines.as_method_result(record), scene.kind)
+        if methods:
+            table[scene.name] = methods
     return table
 
 
@@ -317,8 +338,8 @@ def gpu_of(scenes, output):
     return None
 
 
-def suite_report(scenes, output, baseline):
-    table = collect(scenes, output)
+def suite_report(scenes, output, baseline, lookup=None, scene_dirs=None):
+    table = collect(scenes, output, lookup, scene_dirs)
     gen_lines, gen_summary = generated_section(scenes, table, baseline)
     real_lines, real_summary = real_section(scenes, table, baseline)
     missing = [s.name for s in scenes if s.name not in table]
@@ -327,6 +348,8 @@ def suite_report(scenes, output, baseline):
              "- baseline: %s" % baseline]
     if missing:
         lines.append("- no results yet: %s" % ", ".join(missing))
+    if lookup is not None:
+        lines += lookup.notes()
     lines.append("")
     lines += gen_lines + real_lines
     return "\n".join(lines) + "\n", {
@@ -362,6 +385,9 @@ def parse_args(argv):
                         help="dvp_make_scene flags appended to every "
                         "generated scene's, e.g. '--width 256 --height 160' "
                         "for a suite the CPU backend runs in minutes")
+    parser.add_argument("--baselines", default=str(stock_baselines.BASELINE_ROOT),
+                        help="recorded stock results shown where stock has "
+                        "none of its own ('' for none)")
     parser.add_argument("--gpu_index", type=int, default=-1)
     parser.add_argument("--num_preview_views", type=int, default=2)
     parser.add_argument("--jobs", type=int, default=1,
@@ -397,7 +423,10 @@ def main(argv=None):
         status = max([0] + [1 if code else 0 for code in codes])
     if args.dry_run:
         return status
-    markdown, report = suite_report(scenes, args.output, args.baseline)
+    lookup = stock_baselines.Lookup(args.baselines, suite_name(args.suite))
+    scene_dirs = {s.name: scene_path(s, args) for s in scenes}
+    markdown, report = suite_report(scenes, args.output, args.baseline,
+                                    lookup, scene_dirs)
     print(markdown)
     rb.write_atomically(args.output / "suite.md", markdown)
     rb.write_atomically(args.output / "suite.json",
