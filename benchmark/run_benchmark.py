@@ -13,6 +13,10 @@ A method is NAME=KIND [FLAGS...], KIND being
   dvp     colmap dvp_prior_extractor --workspace_path W <--DvpPriors.* FLAGS>
           colmap dvp_patch_match_stereo --workspace_path W
           --workspace_format COLMAP <the other FLAGS>
+  openmvs OpenMVS 2.3 (a peer, not part of the project) through
+          shared/peers/openmvs/run_openmvs.sh, --openmvs_repeats times;
+          FLAGS are DensifyPointCloud's own, but for the runner's
+          --repeats N, --resolution_level L and --max_threads T
 `dvp:NAME FLAGS` is short for NAME=dvp FLAGS. Flags for the runner itself:
   --no_priors          skip dvp_prior_extractor
   --input_type TYPE    fuse and evaluate geometric or photometric maps
@@ -30,13 +34,14 @@ import shlex
 import shutil
 import subprocess
 import sys
+import tempfile
 import threading
 import time
 from pathlib import Path
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
 PRESET_DIR = Path(__file__).resolve().parent / "presets"
-KINDS = ("stock", "dvp")
+KINDS = ("stock", "dvp", "openmvs")
 PRIOR_PREFIX = "--DvpPriors."
 NAME_PATTERN = re.compile(r"^[A-Za-z0-9_.-]+$")
 WORKSPACE_MARKER = ".dvp_benchmark_workspace"
@@ -45,6 +50,19 @@ INPUT_TYPES = ("geometric", "photometric")
 FALSE_WORDS = ("0", "false", "False", "FALSE", "no", "off")
 # Tolerances (metres) of the table; the evaluator reports more.
 TABLE_TOLERANCES = (0.02, 0.10)
+# OpenMVS is a peer the machines may lack: the benchmark finds it here (or
+# where --openmvs_dir / DVP_OPENMVS_DIR say) and never needs it otherwise.
+OPENMVS_ENV = "DVP_OPENMVS_DIR"
+OPENMVS_DEFAULT_DIR = REPO_ROOT.parent / "shared" / "peers" / "openmvs"
+# The runner's own flags of an openmvs method, with their least values.
+OPENMVS_OPTIONS = {"--repeats": 1, "--resolution_level": 0,
+                   "--max_threads": 0}
+# DensifyPointCloud flags that run_openmvs.sh sets itself (a second one
+# would make DensifyPointCloud refuse the command line), and what sets them.
+OPENMVS_SCRIPT_FLAGS = {"--resolution-level": "--resolution_level",
+                        "--max-threads": "--max_threads",
+                        "--max-resolution": "the runner's --max_image_size",
+                        "--input-file": None, "--output-file": None}
 
 
 class BenchmarkError(Exception):
@@ -53,7 +71,7 @@ class BenchmarkError(Exception):
 
 class Method:
     def __init__(self, name, kind, prior_flags, kernel_flags, run_priors,
-                 input_type, source):
+                 input_type, source, options=None):
         self.name = name
         self.kind = kind
         self.prior_flags = prior_flags    # list of argv tokens
@@ -61,6 +79,9 @@ class Method:
         self.run_priors = run_priors
         self.input_type = input_type      # None: the runner's default
         self.source = source
+        # openmvs: the runner's flags given ({"repeats": 5, ...}); the
+        # others are unset until run (defaults of the runner).
+        self.options = options or {}
 
     def __repr__(self):
         return "Method(%r, %r, priors=%r, kernel=%r)" % (
@@ -111,12 +132,14 @@ def parse_method_spec(spec, source="--method"):
     name = name or kind
     if kind not in KINDS:
         raise BenchmarkError(
-            "%s: unknown method kind '%s' in '%s'; use NAME=stock or "
-            "NAME=dvp followed by flags" % (source, kind, spec))
+            "%s: unknown method kind '%s' in '%s'; use NAME=stock, "
+            "NAME=dvp or NAME=openmvs followed by flags" % (source, kind, spec))
     if not NAME_PATTERN.match(name):
         raise BenchmarkError(
             "%s: method name '%s' may use letters, digits, '_', '-', '.' "
             "only (it names a folder)" % (source, name))
+    if kind == "openmvs":
+        return parse_openmvs_flags(name, tokens[1:], source)
 
     run_priors = kind == "dvp"
     input_type = None
@@ -148,6 +171,49 @@ def parse_method_spec(spec, source="--method"):
         input_type = "photometric"
     return Method(name, kind, prior_flags, kernel_flags, run_priors,
                   input_type, source)
+
+
+def parse_openmvs_flags(name, tokens, source):
+    """An openmvs method: the runner's --repeats, --resolution_level and
+    --max_threads, and DensifyPointCloud flags (its kernel_flags)."""
+    options, densify = {}, []
+    for group in group_flags(tokens, source):
+        flag = flag_name(group)
+        if flag in OPENMVS_OPTIONS:
+            value = flag_value(group)
+            extra = group[1:] if "=" in group[0] else group[2:]
+            try:
+                number = int(value)
+            except (TypeError, ValueError):
+                number = None
+            if number is None or extra or number < OPENMVS_OPTIONS[flag]:
+                raise BenchmarkError(
+                    "%s: %s takes one integer of at least %d, not %s"
+                    % (source, flag, OPENMVS_OPTIONS[flag],
+                       " ".join(group[1:]) or "nothing"))
+            options[flag[2:]] = number
+            continue
+        if flag in ("--no_priors", "--input_type") or "." in flag:
+            # COLMAP's --Section.option flags and the runner's map flags
+            # have no meaning for OpenMVS, which writes no COLMAP maps.
+            raise BenchmarkError(
+                "%s: %s is not for an openmvs method; it takes --repeats N, "
+                "--resolution_level L, --max_threads T and DensifyPointCloud "
+                "flags" % (source, flag))
+        if flag in OPENMVS_SCRIPT_FLAGS:
+            instead = OPENMVS_SCRIPT_FLAGS[flag]
+            raise BenchmarkError(
+                "%s: run_openmvs.sh sets %s itself%s" % (
+                    source, flag, "; use " + instead if instead else ""))
+        for token in group:
+            # run_openmvs.sh splits DENSIFY_ARGS at whitespace, unquoted.
+            if not token or re.search(r"\s", token):
+                raise BenchmarkError(
+                    "%s: '%s': DensifyPointCloud flags and values cannot "
+                    "hold whitespace (run_openmvs.sh splits them at it)"
+                    % (source, token))
+        densify.extend(group)
+    return Method(name, "openmvs", [], densify, False, None, source, options)
 
 
 def read_preset(path):
@@ -395,6 +461,47 @@ class Colmap:
         return self._options[command]
 
 
+class OpenMvs:
+    """The OpenMVS peer: run_openmvs.sh and bin/{InterfaceCOLMAP,
+    DensifyPointCloud} in one folder. `error` says in one line why it
+    cannot run (None when it can), so that a machine without it reports the
+    method "not available" instead of failing."""
+
+    BINARIES = ("InterfaceCOLMAP", "DensifyPointCloud")
+
+    def __init__(self, folder):
+        self.folder = Path(folder)
+        self.script = self.folder / "run_openmvs.sh"
+        self.bin = self.folder / "bin"
+        self.error = self.probe()
+
+    def probe(self):
+        where = " (--openmvs_dir or %s; see shared/peers/README.md)" % \
+            OPENMVS_ENV
+        for path in [self.script] + [self.bin / b for b in self.BINARIES]:
+            if not path.is_file() or not os.access(path, os.X_OK):
+                return "OpenMVS not found: no executable %s%s" % (path, where)
+        densify = self.bin / "DensifyPointCloud"
+        # The binaries are there but may lack their shared libraries (the
+        # Debian runtime packages): start one. OpenMVS writes a log file into
+        # its working folder even for --help, hence the temporary folder.
+        with tempfile.TemporaryDirectory() as folder:
+            try:
+                result = subprocess.run(
+                    [str(densify), "--help"], cwd=folder, capture_output=True,
+                    text=True, timeout=60)
+            except (OSError, subprocess.TimeoutExpired) as error:
+                return "cannot start %s: %s" % (densify, error)
+        text = result.stdout + result.stderr
+        if result.returncode in (126, 127) or \
+                "error while loading shared libraries" in text:
+            first = next((line.strip() for line in text.splitlines()
+                          if line.strip()), "exit status %d" % result.returncode)
+            return "%s cannot start (%s); install the runtime packages of " \
+                   "shared/peers/README.md" % (densify, first)
+        return None
+
+
 def passthrough_flags(colmap, command, user_flags, settings):
     """--X.max_image_size / --X.gpu_index for the options `command` lists,
     unless the method's own flags set them."""
@@ -447,7 +554,169 @@ def method_commands(method, colmap, workspace, settings, has_mono=True):
     return steps
 
 
-def run_method(method, args, colmap, scene, output):
+def openmvs_settings(method, args):
+    """The effective runner settings of an openmvs method."""
+    return {"repeats": method.options.get("repeats", args.openmvs_repeats),
+            "resolution_level": method.options.get("resolution_level", 0),
+            "max_threads": method.options.get("max_threads", 0)}
+
+
+def openmvs_command(method, args, openmvs, workspace, run_dir):
+    """run_openmvs.sh on the method's workspace copy, through env(1) so that
+    its settings show in the log and in results.json."""
+    settings = openmvs_settings(method, args)
+    # OPENMVS_BIN pinned to the folder probed, whatever the caller's
+    # environment says; the script reads only DENSE (images/, sparse/).
+    env = ["OPENMVS_BIN=%s" % openmvs.bin,
+           "THREADS=%d" % settings["max_threads"],
+           "DENSIFY_ARGS=%s" % " ".join(method.kernel_flags)]
+    if args.max_image_size is not None:
+        # OpenMVS's --max-resolution caps the long side as *.max_image_size
+        # does; without it the script never scales down.
+        env.append("MAX_RES=%d" % args.max_image_size)
+    if Path(args.colmap).is_file():
+        env.append("COLMAP=%s" % args.colmap)  # .bin models to text
+    return ["env"] + env + [openmvs.script, workspace, run_dir,
+                            str(settings["resolution_level"])]
+
+
+def evaluate_command(args, scene, workspace, input_type, output_json,
+                     fused_path=None):
+    command = [args.evaluate, "--scene_path", scene, "--workspace_path",
+               workspace, "--input_type", input_type]
+    if fused_path is not None:
+        command += ["--fused_path", fused_path]
+    command += ["--output_json", output_json]
+    if args.num_threads:
+        command += ["--num_threads", str(args.num_threads)]
+    return command
+
+
+def median_run(runs):
+    """Index of the run with the median F1 2 cm: the middle one, the lower
+    of the two middle ones for an even count (so it is a run that happened,
+    not an average of two). Without ground truth (F1 None), by points."""
+    key = "f1" if all(r.get("f1") is not None for r in runs) else "points"
+    order = sorted(range(len(runs)),
+                   key=lambda i: (runs[i].get(key) or 0, i))
+    return order[(len(runs) - 1) // 2], key
+
+
+def summarize_repeats(runs):
+    """Mean and [min, max] of each run's numbers, and the headline run."""
+    summary = {"count": len(runs), "runs": runs, "mean": {}, "range": {}}
+    for key in ("f1", "f1_wide", "textureless_completeness",
+                "densify_seconds", "import_seconds", "points",
+                "peak_rss_mb"):
+        values = [r.get(key) for r in runs if r.get(key) is not None]
+        summary["mean"][key] = sum(values) / len(values) if values else None
+        summary["range"][key] = [min(values), max(values)] if values else None
+    index, key = median_run(runs)
+    summary["headline_run"] = runs[index]["run"]
+    summary["headline_rule"] = "median " + (
+        "F1 2 cm" if key == "f1" else "fused points")
+    return summary
+
+
+def link_or_copy(source, target):
+    if target.exists() or target.is_symlink():
+        target.unlink()
+    try:
+        os.link(source, target)
+    except OSError:
+        shutil.copy2(source, target)
+
+
+def run_openmvs_method(method, args, openmvs, scene, workspace, result):
+    """OpenMVS `repeats` times on the method's workspace, each cloud scored;
+    the headline is the run with the median F1 (OpenMVS is not
+    deterministic: identical runs differ by about 1 F1 point at 2 cm)."""
+    settings = openmvs_settings(method, args)
+    result.update(openmvs=settings, import_seconds=None, peak_rss_mb=None,
+                  depth_maps="none: OpenMVS writes no COLMAP depth maps, so "
+                  "the depth-map metrics are n/a")
+    if openmvs is None or openmvs.error:
+        message = openmvs.error if openmvs else "OpenMVS not probed"
+        result.update(status="not available", message=message)
+        print("  not available: " + message, flush=True)
+        return result
+    if not args.dry_run:
+        prepare_workspace(scene, workspace)
+    logs = workspace / "logs"
+    runs = []
+    for index in range(1, settings["repeats"] + 1):
+        run_dir = workspace / "openmvs" / ("run_%d" % index)
+        command = openmvs_command(method, args, openmvs, workspace, run_dir)
+        result["commands"].append([str(c) for c in command])
+        log = logs / ("openmvs_run%d.log" % index)
+        returncode, seconds = run_logged(command, log, args.dry_run)
+        cloud, timing_json = run_dir / "openmvs.ply", \
+            run_dir / "openmvs_timing.json"
+        evaluation_json = run_dir / "evaluation.json"
+        evaluate = evaluate_command(args, scene, workspace,
+                                    result["input_type"], evaluation_json,
+                                    fused_path=cloud)
+        if args.dry_run:
+            result["commands"].append([str(c) for c in evaluate])
+            run_logged(evaluate, log, True)
+            continue
+        try:
+            timing = json.loads(timing_json.read_text()) \
+                if returncode == 0 else None
+        except (OSError, ValueError):
+            timing = None
+        if timing is None or not cloud.is_file():
+            result.update(status="failed", message=(
+                "OpenMVS run %d exited with %d%s; see %s" % (
+                    index, returncode, "" if returncode else
+                    " without %s or %s" % (cloud.name, timing_json.name),
+                    log)))
+            print("  failed: " + result["message"], flush=True)
+            return result
+        eval_log = logs / ("evaluate_run%d.log" % index)
+        result["commands"].append([str(c) for c in evaluate])
+        returncode, _ = run_logged(evaluate, eval_log, False)
+        if returncode != 0 or not evaluation_json.is_file():
+            result.update(status="failed",
+                          message="dvp_evaluate of run %d exited with %d; "
+                          "see %s" % (index, returncode, eval_log))
+            print("  failed: " + result["message"], flush=True)
+            return result
+        evaluation = json.loads(evaluation_json.read_text())
+        runs.append({
+            "run": index, "wall_seconds": seconds,
+            "f1": metric_at(evaluation, "f1", TABLE_TOLERANCES[0]),
+            "f1_wide": metric_at(evaluation, "f1", TABLE_TOLERANCES[1]),
+            "textureless_completeness": metric_at(
+                evaluation, "textureless_completeness", TABLE_TOLERANCES[0]),
+            "densify_seconds": timing.get("densify_s"),
+            "import_seconds": timing.get("import_s"),
+            "points": timing.get("points"),
+            "peak_rss_mb": timing.get("peak_rss_mb"),
+            "cloud": str(cloud), "evaluation_json": str(evaluation_json)})
+        print("  run %d: F1 2 cm %s, densify %.1f s, %s points" % (
+            index, format_value(runs[-1]["f1"]),
+            timing.get("densify_s") or 0.0, timing.get("points")), flush=True)
+    if args.dry_run:
+        result["status"] = "dry run"
+        return result
+    summary = summarize_repeats(runs)
+    result["repeats"] = summary
+    headline = runs[summary["headline_run"] - 1]
+    # The headline run's cloud and report stand where every method's do,
+    # so that fused.ply and evaluation.json mean the same in each folder.
+    link_or_copy(Path(headline["cloud"]), workspace / "fused.ply")
+    shutil.copy2(headline["evaluation_json"], workspace / "evaluation.json")
+    result["evaluation"] = json.loads(
+        Path(headline["evaluation_json"]).read_text())
+    result["fused_points"] = result["evaluation"].get("num_fused_points")
+    result.update(kernel_seconds=headline["densify_seconds"],
+                  import_seconds=headline["import_seconds"],
+                  peak_rss_mb=headline["peak_rss_mb"])
+    return result
+
+
+def run_method(method, args, colmap, scene, output, openmvs=None):
     input_type = method.input_type or args.input_type
     workspace = output / method.name
     result = {
@@ -463,6 +732,10 @@ def run_method(method, args, colmap, scene, output):
         "evaluation": None, "commands": [],
     }
     print("== %s (%s)" % (method.name, method.kind), flush=True)
+    if method.kind == "openmvs":
+        # Needs no colmap command: the peer densifies, the cloud is its own.
+        return run_openmvs_method(method, args, openmvs, scene, workspace,
+                                  result)
     needed = ["patch_match_stereo"] if method.kind == "stock" else (
         (["dvp_prior_extractor"] if method.run_priors else []) +
         ["dvp_patch_match_stereo"])
@@ -519,11 +792,8 @@ def run_method(method, args, colmap, scene, output):
         print("  failed: " + result["message"], flush=True)
 
     evaluation_json = workspace / "evaluation.json"
-    evaluate = [args.evaluate, "--scene_path", scene, "--workspace_path",
-                workspace, "--input_type", input_type, "--output_json",
-                evaluation_json]
-    if args.num_threads:
-        evaluate += ["--num_threads", str(args.num_threads)]
+    evaluate = evaluate_command(args, scene, workspace, input_type,
+                                evaluation_json)
     result["commands"].append([str(c) for c in evaluate])
     returncode, _ = run_logged(evaluate, logs / "evaluate.log", args.dry_run)
     if args.dry_run:
@@ -613,6 +883,13 @@ def table_rows(results, has_gt):
         status = result["status"]
         if result.get("message") and status != "ok":
             status += ": " + result["message"]
+        repeats = result.get("repeats")
+        if status == "ok" and repeats:
+            f1_range = repeats["range"].get("f1")
+            status += " (median of %d runs%s)" % (
+                repeats["count"], ", F1 2 cm %s–%s" % (
+                    format_value(f1_range[0]), format_value(f1_range[1]))
+                if f1_range else "")
         row.append(status.replace("|", "/"))
         rows.append(row)
     return header, rows
@@ -657,8 +934,10 @@ def spread(names, count):
 
 
 def compose_previews(args, scene, output, results, has_gt):
-    # Methods whose maps were scored; a failed kernel has nothing to show.
-    ran = [r for r in results if r.get("evaluation") is not None]
+    # Methods whose maps were scored; a failed kernel has nothing to show,
+    # nor has OpenMVS (no COLMAP depth maps: its column would be black).
+    ran = [r for r in results if r.get("evaluation") is not None and
+           r.get("kind") != "openmvs"]
     if not ran:
         return []
     views = args.preview_views or spread(view_names(scene, has_gt),
@@ -756,6 +1035,14 @@ def parse_args(argv):
     parser.add_argument("--num_preview_views", type=int, default=3)
     parser.add_argument("--num_threads", type=int, default=0,
                         help="dvp_evaluate threads (default: all)")
+    parser.add_argument("--openmvs_dir", type=Path, default=Path(
+        os.environ.get(OPENMVS_ENV) or OPENMVS_DEFAULT_DIR),
+                        help="folder of run_openmvs.sh and bin/ (default: $%s "
+                        "or ../shared/peers/openmvs beside the repository)"
+                        % OPENMVS_ENV)
+    parser.add_argument("--openmvs_repeats", type=int, default=3,
+                        help="runs of each openmvs method (a method's own "
+                        "--repeats wins); the headline is the median F1")
     parser.add_argument("--dry_run", action="store_true",
                         help="print the commands, run nothing")
     parser.add_argument("--resume", action="store_true",
@@ -763,6 +1050,8 @@ def parse_args(argv):
                         "workspace's result.json, same definition and "
                         "scene) instead of running it again")
     args = parser.parse_args(argv)
+    if args.openmvs_repeats < 1:
+        parser.error("--openmvs_repeats must be at least 1")
     args.scene = args.scene.resolve()
     args.output = args.output.resolve()
     return args
@@ -770,13 +1059,17 @@ def parse_args(argv):
 
 def method_definition(method, args):
     """What a finished result must match to be reused by --resume."""
-    return {"scene": str(args.scene), "kind": method.kind,
-            "prior_flags": method.prior_flags,
-            "kernel_flags": method.kernel_flags,
-            "run_priors": method.run_priors,
-            "input_type": method.input_type or args.input_type,
-            "max_image_size": args.max_image_size,
-            "gpu_index": args.gpu_index}
+    definition = {"scene": str(args.scene), "kind": method.kind,
+                  "prior_flags": method.prior_flags,
+                  "kernel_flags": method.kernel_flags,
+                  "run_priors": method.run_priors,
+                  "input_type": method.input_type or args.input_type,
+                  "max_image_size": args.max_image_size,
+                  "gpu_index": args.gpu_index}
+    if method.kind == "openmvs":
+        # Only here, so that stock and dvp results of earlier runs resume.
+        definition["openmvs"] = openmvs_settings(method, args)
+    return definition
 
 
 def finished_result(method, args):
@@ -807,6 +1100,9 @@ def main(argv=None):
         return 2
     has_gt = (args.scene / "gt").is_dir()
     colmap = Colmap(args.colmap)
+    # Probed only when asked for: runs without it never start it.
+    openmvs = OpenMvs(args.openmvs_dir) if any(
+        m.kind == "openmvs" for m in methods) else None
     if not args.dry_run:
         args.output.mkdir(parents=True, exist_ok=True)
 
@@ -819,7 +1115,8 @@ def main(argv=None):
             results.append(previous)
             continue
         try:
-            result = run_method(method, args, colmap, args.scene, args.output)
+            result = run_method(method, args, colmap, args.scene, args.output,
+                                openmvs)
         except BenchmarkError as error:
             print("run_benchmark.py: %s" % error, file=sys.stderr)
             return 2

@@ -339,5 +339,330 @@ class WholeRunTest(unittest.TestCase):
         self.assertEqual(report["methods"][0]["status"], "not available")
 
 
+class OpenMvsSpecTest(unittest.TestCase):
+    def test_runner_flags_and_densify_flags(self):
+        method = rb.parse_method_spec(
+            "omvs=openmvs --repeats 5 --resolution_level=1 "
+            "--number-views 8 --max_threads 2")
+        self.assertEqual(method.name, "omvs")
+        self.assertEqual(method.kind, "openmvs")
+        self.assertEqual(method.options, {"repeats": 5, "resolution_level": 1,
+                                          "max_threads": 2})
+        self.assertEqual(method.kernel_flags, ["--number-views", "8"])
+        self.assertEqual(method.prior_flags, [])
+        self.assertFalse(method.run_priors)
+        plain = rb.parse_method_spec("openmvs")
+        self.assertEqual((plain.name, plain.kind, plain.options),
+                         ("openmvs", "openmvs", {}))
+
+    def test_errors(self):
+        for spec, needle in (
+                ("o=openmvs --repeats 0", "at least 1"),
+                ("o=openmvs --repeats two", "--repeats takes"),
+                ("o=openmvs --repeats 1 2", "--repeats takes"),
+                ("o=openmvs --resolution_level -1", "at least 0"),
+                ("o=openmvs --PatchMatchStereo.window_radius 5", "not for"),
+                ("o=openmvs --input_type geometric", "not for"),
+                ("o=openmvs --resolution-level 2", "use --resolution_level"),
+                ("o=openmvs --max-resolution 640", "--max_image_size"),
+                ("o=openmvs '--filter-point-cloud 1 2'", "whitespace")):
+            with self.subTest(spec=spec):
+                with self.assertRaisesRegex(rb.BenchmarkError, needle):
+                    rb.parse_method_spec(spec)
+
+    def test_preset_line(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = Path(tmp) / "p.txt"
+            path.write_text("stock=stock\nomvs=openmvs --repeats 2\n")
+            methods = rb.read_preset(str(path))
+        self.assertEqual([(m.name, m.kind) for m in methods],
+                         [("stock", "stock"), ("omvs", "openmvs")])
+        self.assertEqual(methods[1].options, {"repeats": 2})
+        peers = {m.name: m.kind for m in rb.read_preset("peers")}
+        self.assertEqual(peers.get("openmvs"), "openmvs")
+
+    def test_command(self):
+        args = rb.parse_args(["--scene", "/s", "--output", "/o",
+                              "--colmap", "/no/colmap", "--max_image_size",
+                              "640", "--openmvs_dir", "/peers/openmvs"])
+        openmvs = rb.OpenMvs.__new__(rb.OpenMvs)
+        openmvs.script = Path("/peers/openmvs/run_openmvs.sh")
+        openmvs.bin = Path("/peers/openmvs/bin")
+        method = rb.parse_method_spec(
+            "o=openmvs --resolution_level 1 --max_threads 2 --number-views 8")
+        command = [str(c) for c in rb.openmvs_command(
+            method, args, openmvs, Path("/o/o"), Path("/o/o/openmvs/run_1"))]
+        self.assertEqual(command[0], "env")
+        self.assertEqual(command[-4:], ["/peers/openmvs/run_openmvs.sh",
+                                        "/o/o", "/o/o/openmvs/run_1", "1"])
+        env = command[1:-4]
+        self.assertIn("OPENMVS_BIN=/peers/openmvs/bin", env)
+        self.assertIn("THREADS=2", env)
+        self.assertIn("DENSIFY_ARGS=--number-views 8", env)
+        self.assertIn("MAX_RES=640", env)
+        # No colmap binary: the script hands .bin models to OpenMVS itself.
+        self.assertFalse(any(e.startswith("COLMAP=") for e in env))
+        self.assertEqual(rb.openmvs_settings(method, args),
+                         {"repeats": 3, "resolution_level": 1,
+                          "max_threads": 2})
+
+    def test_dir_from_environment(self):
+        saved = os.environ.get(rb.OPENMVS_ENV)
+        os.environ[rb.OPENMVS_ENV] = "/elsewhere/openmvs"
+        try:
+            args = rb.parse_args(["--scene", "/s", "--output", "/o"])
+        finally:
+            if saved is None:
+                del os.environ[rb.OPENMVS_ENV]
+            else:
+                os.environ[rb.OPENMVS_ENV] = saved
+        self.assertEqual(args.openmvs_dir, Path("/elsewhere/openmvs"))
+        self.assertEqual(args.openmvs_repeats, 3)
+
+
+class RepeatsTest(unittest.TestCase):
+    @staticmethod
+    def runs(f1s, points=None):
+        points = points or [100] * len(f1s)
+        return [{"run": i + 1, "f1": f1,
+                 "f1_wide": None if f1 is None else f1 + 10,
+                 "textureless_completeness": None if f1 is None else f1 / 2,
+                 "densify_seconds": 10.0 * (i + 1), "import_seconds": 1.0,
+                 "points": n, "peak_rss_mb": 100.0 + i}
+                for i, (f1, n) in enumerate(zip(f1s, points))]
+
+    def test_median_mean_and_range(self):
+        summary = rb.summarize_repeats(self.runs([30.0, 10.0, 20.0]))
+        self.assertEqual(summary["count"], 3)
+        self.assertEqual(summary["headline_run"], 3)  # F1 20: the median
+        self.assertEqual(summary["headline_rule"], "median F1 2 cm")
+        self.assertAlmostEqual(summary["mean"]["f1"], 20.0)
+        self.assertEqual(summary["range"]["f1"], [10.0, 30.0])
+        self.assertAlmostEqual(summary["mean"]["textureless_completeness"],
+                               10.0)
+        self.assertEqual(summary["range"]["densify_seconds"], [10.0, 30.0])
+        self.assertEqual(len(summary["runs"]), 3)
+
+    def test_even_count_takes_the_lower_middle_run(self):
+        summary = rb.summarize_repeats(self.runs([10.0, 40.0, 20.0, 30.0]))
+        self.assertEqual(summary["headline_run"], 3)
+        self.assertAlmostEqual(summary["mean"]["f1"], 25.0)
+        self.assertEqual(rb.summarize_repeats(self.runs([7.0]))
+                         ["headline_run"], 1)
+
+    def test_without_ground_truth_by_points(self):
+        runs = self.runs([None, None, None], points=[5, 9, 7])
+        summary = rb.summarize_repeats(runs)
+        self.assertEqual(summary["headline_run"], 3)
+        self.assertEqual(summary["headline_rule"], "median fused points")
+        self.assertIsNone(summary["mean"]["f1"])
+        self.assertIsNone(summary["range"]["f1"])
+
+
+# Stands in for shared/peers/openmvs/run_openmvs.sh: DENSE OUTDIR [LEVEL].
+# Run k writes a cloud of the k-th count of points.txt (so that the fake
+# evaluator below gives each run its own F1) and its timing.
+FAKE_RUN_OPENMVS = r"""#!/usr/bin/env python3
+import json, os, pathlib, sys
+here = pathlib.Path(__file__).parent
+dense, outdir = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])
+assert (dense / "images").is_dir() and (dense / "sparse").is_dir(), dense
+calls = here / "calls.txt"
+done = len(calls.read_text().splitlines()) if calls.exists() else 0
+with open(calls, "a") as f:
+    f.write(json.dumps({"argv": sys.argv[1:], "bin": os.environ.get("OPENMVS_BIN"),
+                        "threads": os.environ.get("THREADS"),
+                        "densify_args": os.environ.get("DENSIFY_ARGS")}) + "\n")
+if "--fail" in os.environ.get("DENSIFY_ARGS", ""):
+    print("DensifyPointCloud failed", file=sys.stderr)
+    sys.exit(1)
+counts = [int(n) for n in (here / "points.txt").read_text().split()]
+n = counts[done % len(counts)]
+outdir.mkdir(parents=True, exist_ok=True)
+(outdir / "openmvs.ply").write_bytes(
+    b"ply\nformat binary_little_endian 1.0\nelement vertex %d\n"
+    b"property float x\nproperty float y\nproperty float z\nend_header\n" % n
+    + b"\0" * (12 * n))
+(outdir / "openmvs_timing.json").write_text(json.dumps(
+    {"import_s": 0.5, "densify_s": float(n) / 10, "points": n,
+     "peak_rss_mb": 100.0 + n}))
+"""
+
+FAKE_BINARY = "#!/bin/sh\necho 'OpenMVS stub'\nexit 1\n"
+
+# Scores a --fused_path cloud: F1 2 cm = its number of points; no depth maps.
+FAKE_EVALUATE_CLOUD = r"""#!/usr/bin/env python3
+import json, re, sys, pathlib
+args = sys.argv[1:]
+fused = pathlib.Path(args[args.index("--fused_path") + 1])
+n = int(re.search(rb"element vertex (\d+)", fused.read_bytes()).group(1))
+pathlib.Path(args[args.index("--output_json") + 1]).write_text(json.dumps({
+    "num_fused_points": n, "num_depth_maps_found": 0, "fused_path": str(fused),
+    "cloud": {"tolerances": [0.02, 0.1], "f1": [float(n), n + 10.0],
+              "accuracy": [60.0, 95.0], "completeness": [40.0, 85.0],
+              "textureless_completeness": [n / 2.0, 20.0]}}))
+"""
+
+
+def make_executable(path, text):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(text)
+    path.chmod(path.stat().st_mode | stat.S_IEXEC)
+
+
+class OpenMvsRunTest(unittest.TestCase):
+    """Whole runs of openmvs methods against a stub peer folder."""
+
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        root = Path(self.tmp.name)
+        self.scene = root / "scene"
+        for folder in ("images", "sparse", "stereo", "gt/depth_maps"):
+            (self.scene / folder).mkdir(parents=True)
+        (self.scene / "images" / "view_000.png").write_bytes(b"img")
+        (self.scene / "sparse" / "cameras.bin").write_bytes(b"cam")
+        (self.scene / "stereo" / "patch-match.cfg").write_text(
+            "view_000.png\n__auto__, 20\n")
+        self.peer = root / "peers" / "openmvs"
+        make_executable(self.peer / "run_openmvs.sh", FAKE_RUN_OPENMVS)
+        for binary in rb.OpenMvs.BINARIES:
+            make_executable(self.peer / "bin" / binary, FAKE_BINARY)
+        (self.peer / "points.txt").write_text("30 10 20")
+        self.evaluate = root / "bin" / "dvp_evaluate"
+        make_executable(self.evaluate, FAKE_EVALUATE_CLOUD)
+        self.output = root / "out"
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def run_main(self, *extra, peer=None):
+        out, err = io.StringIO(), io.StringIO()
+        with redirect_stdout(out), redirect_stderr(err):
+            # No colmap at all: OpenMVS needs none of its commands.
+            code = rb.main(["--scene", str(self.scene), "--output",
+                            str(self.output), "--colmap",
+                            str(self.output / "no_colmap"),
+                            "--evaluate", str(self.evaluate),
+                            "--openmvs_dir", str(peer or self.peer)]
+                           + list(extra))
+        return code, out.getvalue(), err.getvalue()
+
+    def calls(self):
+        path = self.peer / "calls.txt"
+        return [json.loads(line) for line in path.read_text().splitlines()] \
+            if path.exists() else []
+
+    def test_repeats_scored_and_the_median_run_is_the_headline(self):
+        code, out, err = self.run_main(
+            "--method", "omvs=openmvs --number-views 8")
+        self.assertEqual(code, 0, out + err)
+        calls = self.calls()
+        self.assertEqual(len(calls), 3)  # --openmvs_repeats defaults to 3
+        workspace = self.output / "omvs"
+        for index, call in enumerate(calls, 1):
+            self.assertEqual(call["argv"], [
+                str(workspace),
+                str(workspace / "openmvs" / ("run_%d" % index)), "0"])
+            self.assertEqual(call["bin"], str(self.peer / "bin"))
+            self.assertEqual(call["densify_args"], "--number-views 8")
+        result = json.loads((workspace / "result.json").read_text())
+        self.assertEqual(result["status"], "ok")
+        repeats = result["repeats"]
+        self.assertEqual([r["f1"] for r in repeats["runs"]],
+                         [30.0, 10.0, 20.0])
+        self.assertEqual([r["textureless_completeness"]
+                          for r in repeats["runs"]], [15.0, 5.0, 10.0])
+        self.assertEqual([r["densify_seconds"] for r in repeats["runs"]],
+                         [3.0, 1.0, 2.0])
+        self.assertEqual([r["points"] for r in repeats["runs"]], [30, 10, 20])
+        self.assertAlmostEqual(repeats["mean"]["f1"], 20.0)
+        self.assertEqual(repeats["range"]["f1"], [10.0, 30.0])
+        # Run 3 has the median F1 (20): the headline evaluation, cloud,
+        # kernel seconds (its densify) and memory are its.
+        self.assertEqual(repeats["headline_run"], 3)
+        self.assertEqual(result["evaluation"]["cloud"]["f1"][0], 20.0)
+        self.assertEqual(result["fused_points"], 20)
+        self.assertEqual(result["kernel_seconds"], 2.0)
+        self.assertEqual(result["import_seconds"], 0.5)
+        self.assertEqual(result["peak_rss_mb"], 120.0)
+        self.assertIn("n/a", result["depth_maps"])
+        self.assertEqual((workspace / "fused.ply").read_bytes(),
+                         (workspace / "openmvs" / "run_3" / "openmvs.ply")
+                         .read_bytes())
+        self.assertEqual(json.loads((workspace / "evaluation.json")
+                                    .read_text())["num_fused_points"], 20)
+        # Each run was scored on its own cloud.
+        evaluations = [c for c in result["commands"] if "--fused_path" in c]
+        self.assertEqual(len(evaluations), 3)
+        self.assertTrue(evaluations[1][evaluations[1].index("--fused_path")
+                                       + 1].endswith("run_2/openmvs.ply"))
+        table = (self.output / "results.md").read_text()
+        self.assertIn("| omvs | 20.00 |", table)
+        self.assertIn("ok (median of 3 runs, F1 2 cm 10.00–30.00)", table)
+        # No depth maps: no preview column for OpenMVS.
+        report = json.loads((self.output / "results.json").read_text())
+        self.assertEqual(report["side_by_side"], [])
+
+    def test_repeat_flags_and_resume(self):
+        code, _, err = self.run_main("--openmvs_repeats", "2",
+                                     "--method", "a=openmvs",
+                                     "--method", "b=openmvs --repeats 1")
+        self.assertEqual(code, 0, err)
+        self.assertEqual(len(self.calls()), 3)
+        by_name = {m["name"]: m for m in json.loads(
+            (self.output / "results.json").read_text())["methods"]}
+        self.assertEqual(by_name["a"]["repeats"]["count"], 2)
+        self.assertEqual(by_name["b"]["repeats"]["count"], 1)
+        (self.peer / "calls.txt").unlink()
+        code, out, _ = self.run_main("--resume", "--openmvs_repeats", "2",
+                                     "--method", "a=openmvs",
+                                     "--method", "b=openmvs --repeats 1")
+        self.assertEqual(code, 0)
+        self.assertEqual(self.calls(), [])
+        self.assertIn("== a: reusing", out)
+        # Another repeat count is another definition: run again.
+        code, out, _ = self.run_main("--resume", "--method", "a=openmvs")
+        self.assertNotIn("reusing", out)
+        self.assertEqual(len(self.calls()), 3)
+
+    def test_missing_binaries_say_so_in_one_line(self):
+        missing = Path(self.tmp.name) / "nowhere"
+        code, out, err = self.run_main("--method", "omvs=openmvs",
+                                       peer=missing)
+        self.assertEqual(code, 0, err)
+        lines = [line for line in out.splitlines()
+                 if "not available" in line and not line.startswith("|")]
+        self.assertEqual(len(lines), 1, out)
+        self.assertIn(str(missing / "run_openmvs.sh"), lines[0])
+        self.assertIn(rb.OPENMVS_ENV, lines[0])
+        report = json.loads((self.output / "results.json").read_text())
+        self.assertEqual(report["methods"][0]["status"], "not available")
+        self.assertIsNone(report["methods"][0]["evaluation"])
+
+    def test_binaries_that_cannot_start_are_not_available(self):
+        make_executable(self.peer / "bin" / "DensifyPointCloud",
+                        "#!/bin/sh\necho 'DensifyPointCloud: error while "
+                        "loading shared libraries: libopencv_core.so.406' "
+                        ">&2\nexit 127\n")
+        code, out, _ = self.run_main("--method", "omvs=openmvs")
+        self.assertEqual(code, 0)
+        report = json.loads((self.output / "results.json").read_text())
+        message = report["methods"][0]["message"]
+        self.assertEqual(report["methods"][0]["status"], "not available")
+        self.assertIn("libopencv_core.so.406", message)
+        self.assertIn("runtime packages", message)
+        self.assertEqual(self.calls(), [])
+
+    def test_failed_run_is_reported(self):
+        code, _, _ = self.run_main("--method", "omvs=openmvs --fail")
+        self.assertEqual(code, 1)
+        result = json.loads((self.output / "omvs" / "result.json")
+                            .read_text())
+        self.assertEqual(result["status"], "failed")
+        self.assertIn("OpenMVS run 1 exited with 1", result["message"])
+        self.assertIn("openmvs_run1.log", result["message"])
+        self.assertEqual(len(self.calls()), 1)  # no run after a failure
+
+
 if __name__ == "__main__":
     unittest.main()
