@@ -167,6 +167,22 @@ def scene_metrics(result, kind):
         mean = ((evaluation or {}).get("consistency") or {}).get("mean") or {}
         metrics["coverage"] = mean.get("coverage")
         metrics["agreement"] = mean.get("agreement")
+    repeats = result.get("repeats") if evaluation is not None else None
+    if repeats:
+        # OpenMVS is not deterministic (about 1 F1 point from run to run):
+        # its numbers are the means over its runs, F1 with their range.
+        mean, spread = repeats["mean"], repeats["range"]
+        metrics["kernel_seconds"] = mean.get("densify_seconds")
+        if kind == "gen":
+            metrics.update(f1=mean.get("f1"), f1_range=spread.get("f1"),
+                           f1_wide=mean.get("f1_wide"),
+                           textureless=mean.get("textureless_completeness"))
+    if evaluation is not None and evaluation.get("num_depth_maps_found") == 0:
+        # No COLMAP depth maps (OpenMVS): the depth-map numbers would only
+        # count every pixel a miss.
+        for key in ("fattening", "coverage", "agreement"):
+            if key in metrics:
+                metrics[key] = None
     return metrics
 
 
@@ -202,6 +218,15 @@ def fmt(value, digits=2):
     return rb.format_value(value, digits)
 
 
+def fmt_f1(metrics):
+    """F1, and for a method run several times the range of its runs:
+    '35.30 (35.00–36.50)'."""
+    spread = metrics.get("f1_range")
+    if metrics.get("f1") is None or not spread:
+        return fmt(metrics.get("f1"))
+    return "%s (%s–%s)" % (fmt(metrics["f1"]), fmt(spread[0]), fmt(spread[1]))
+
+
 def generated_section(scenes, table, baseline):
     gen = [s.name for s in scenes if s.kind == "gen" and s.name in table]
     if not gen:
@@ -219,7 +244,7 @@ def generated_section(scenes, table, baseline):
                 continue
             delta = (m["f1"] - base["f1"]) if (
                 m.get("f1") is not None and base.get("f1") is not None) else None
-            rows.append([scene, name, fmt(m["f1"]), fmt(m["f1_wide"]),
+            rows.append([scene, name, fmt_f1(m), fmt(m["f1_wide"]),
                          fmt(m["textureless"]), fmt(m.get("fattening"), 1),
                          fmt(delta) if name != baseline else "",
                          fmt(m["kernel_seconds"], 1),

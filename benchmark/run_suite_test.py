@@ -160,6 +160,64 @@ class ReportTest(unittest.TestCase):
         self.assertIn("- GPU: Fake GPU", markdown)
 
 
+def openmvs_method(name, f1s, textureless):
+    """An openmvs result as run_benchmark.py writes it: its runs, their
+    mean and range, the median run's evaluation, no depth maps."""
+    runs = [{"run": i + 1, "f1": f1, "f1_wide": f1 + 10,
+             "textureless_completeness": textureless,
+             "densify_seconds": 20.0 + i, "points": 1000}
+            for i, f1 in enumerate(f1s)]
+    summary = rb.summarize_repeats(runs)
+    headline = runs[summary["headline_run"] - 1]
+    result = gen_method(name, headline["f1"], textureless, fattening=0.0)
+    result["evaluation"]["num_depth_maps_found"] = 0
+    result["kernel_seconds"] = headline["densify_seconds"]
+    result["repeats"] = summary
+    return result
+
+
+class OpenMvsReportTest(unittest.TestCase):
+    def test_mean_and_range_of_runs_and_the_openmvs_baseline(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            output = Path(tmp)
+            # a: OpenMVS runs 35.0, 36.5, 34.4 (mean 35.3, median 35.0).
+            write_results(output, "a", [
+                gen_method("stock", 20, 2),
+                gen_method("dvp", 40.3, 10, 30.0),
+                openmvs_method("openmvs", [35.0, 36.5, 34.4], 5)])
+            write_results(output, "b", [
+                gen_method("stock", 60, 4),
+                gen_method("dvp", 58, 8, 50.0),
+                openmvs_method("openmvs", [60.0, 61.0, 62.0], 4)])
+            # c: OpenMVS missing on that machine; no delta, no ratio there.
+            write_results(output, "c", [
+                gen_method("stock", 50, 30), gen_method("dvp", 10, 1),
+                {"name": "openmvs", "status": "not available",
+                 "message": "OpenMVS not found", "evaluation": None}])
+            scenes = [rs.Scene(n, "gen", [], "") for n in ("a", "b", "c")]
+            markdown, report = rs.suite_report(scenes, output, "openmvs")
+        metrics = report["table"]["a"]["openmvs"]
+        self.assertAlmostEqual(metrics["f1"], 35.3)  # the mean, not the median
+        self.assertEqual(metrics["f1_range"], [34.4, 36.5])
+        self.assertAlmostEqual(metrics["kernel_seconds"], 21.0)  # mean densify
+        self.assertIsNone(metrics["fattening"])  # no depth maps: n/a
+        self.assertIsNone(report["table"]["c"]["openmvs"]["f1"])
+        dvp = report["generated_summary"]["dvp"]
+        self.assertAlmostEqual(dvp["mean_delta_f1"], (5.0 - 3.0) / 2)
+        self.assertAlmostEqual(dvp["min_delta_f1"], -3.0)
+        self.assertAlmostEqual(dvp["textureless_ratio"], 9.0 / 4.5)
+        stock = report["generated_summary"]["stock"]
+        self.assertAlmostEqual(stock["mean_delta_f1"], (-15.3 - 1.0) / 2)
+        self.assertEqual(report["generated_summary"]["openmvs"]["num_scenes"],
+                         2)
+        self.assertIn("| a | openmvs | 35.30 (34.40–36.50) | 45.30 | 5.00 | "
+                      "n/a |  | 21.0 |", markdown)
+        self.assertIn("| a | dvp | 40.30 | 50.30 | 10.00 | 30.0 | 5.00 |",
+                      markdown)
+        self.assertIn("mean F1 − openmvs", markdown)
+        self.assertIn("| dvp | 3 | 36.10 | 1.00 | -3.00 |", markdown)
+
+
 class WholeSuiteTest(unittest.TestCase):
     def test_renders_once_runs_each_scene_and_resumes(self):
         # First with two scenes at once, then serially from the results.
