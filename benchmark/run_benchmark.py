@@ -645,7 +645,7 @@ def run_openmvs_method(method, args, openmvs, scene, workspace, result):
     logs = workspace / "logs"
     runs = []
     for index in range(1, settings["repeats"] + 1):
-        run_dir = workspace / "openmvs" / ("run_%d" % index)
+        run_dir = workspace / "runs" / ("run_%d" % index)
         command = openmvs_command(method, args, openmvs, workspace, run_dir)
         result["commands"].append([str(c) for c in command])
         log = logs / ("openmvs_run%d.log" % index)

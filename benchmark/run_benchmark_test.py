@@ -391,10 +391,10 @@ class OpenMvsSpecTest(unittest.TestCase):
         method = rb.parse_method_spec(
             "o=openmvs --resolution_level 1 --max_threads 2 --number-views 8")
         command = [str(c) for c in rb.openmvs_command(
-            method, args, openmvs, Path("/o/o"), Path("/o/o/openmvs/run_1"))]
+            method, args, openmvs, Path("/o/o"), Path("/o/o/runs/run_1"))]
         self.assertEqual(command[0], "env")
         self.assertEqual(command[-4:], ["/peers/openmvs/run_openmvs.sh",
-                                        "/o/o", "/o/o/openmvs/run_1", "1"])
+                                        "/o/o", "/o/o/runs/run_1", "1"])
         env = command[1:-4]
         self.assertIn("OPENMVS_BIN=/peers/openmvs/bin", env)
         self.assertIn("THREADS=2", env)
@@ -562,7 +562,7 @@ class OpenMvsRunTest(unittest.TestCase):
         for index, call in enumerate(calls, 1):
             self.assertEqual(call["argv"], [
                 str(workspace),
-                str(workspace / "openmvs" / ("run_%d" % index)), "0"])
+                str(workspace / "runs" / ("run_%d" % index)), "0"])
             self.assertEqual(call["bin"], str(self.peer / "bin"))
             self.assertEqual(call["densify_args"], "--number-views 8")
         result = json.loads((workspace / "result.json").read_text())
@@ -587,7 +587,7 @@ class OpenMvsRunTest(unittest.TestCase):
         self.assertEqual(result["peak_rss_mb"], 120.0)
         self.assertIn("n/a", result["depth_maps"])
         self.assertEqual((workspace / "fused.ply").read_bytes(),
-                         (workspace / "openmvs" / "run_3" / "openmvs.ply")
+                         (workspace / "runs" / "run_3" / "openmvs.ply")
                          .read_bytes())
         self.assertEqual(json.loads((workspace / "evaluation.json")
                                     .read_text())["num_fused_points"], 20)
