@@ -683,6 +683,11 @@ def run_openmvs_method(method, args, openmvs, scene, workspace, result):
             print("  failed: " + result["message"], flush=True)
             return result
         evaluation = json.loads(evaluation_json.read_text())
+        # OpenMVS's own depth maps are most of a run's disk (57 of 66 MB on
+        # 8 views at 768x480, three runs a scene) and nothing reads them;
+        # its logs and full-attribute scene_dense.ply stay.
+        for dmap in (run_dir / "work").glob("*.dmap"):
+            dmap.unlink()
         runs.append({
             "run": index, "wall_seconds": seconds,
             "f1": metric_at(evaluation, "f1", TABLE_TOLERANCES[0]),

@@ -478,7 +478,9 @@ if "--fail" in os.environ.get("DENSIFY_ARGS", ""):
     sys.exit(1)
 counts = [int(n) for n in (here / "points.txt").read_text().split()]
 n = counts[done % len(counts)]
-outdir.mkdir(parents=True, exist_ok=True)
+(outdir / "work").mkdir(parents=True, exist_ok=True)
+(outdir / "work" / "depth0000.dmap").write_bytes(b"DR")
+(outdir / "work" / "densify.log").write_text("densified")
 (outdir / "openmvs.ply").write_bytes(
     b"ply\nformat binary_little_endian 1.0\nelement vertex %d\n"
     b"property float x\nproperty float y\nproperty float z\nend_header\n" % n
@@ -591,6 +593,10 @@ class OpenMvsRunTest(unittest.TestCase):
                          .read_bytes())
         self.assertEqual(json.loads((workspace / "evaluation.json")
                                     .read_text())["num_fused_points"], 20)
+        # OpenMVS's depth maps are dropped once scored, its logs kept.
+        work = workspace / "runs" / "run_1" / "work"
+        self.assertFalse((work / "depth0000.dmap").exists())
+        self.assertTrue((work / "densify.log").is_file())
         # Each run was scored on its own cloud.
         evaluations = [c for c in result["commands"] if "--fused_path" in c]
         self.assertEqual(len(evaluations), 3)
