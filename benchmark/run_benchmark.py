@@ -630,7 +630,8 @@ def link_or_copy(source, target):
 def run_openmvs_method(method, args, openmvs, scene, workspace, result):
     """OpenMVS `repeats` times on the method's workspace, each cloud scored;
     the headline is the run with the median F1 (OpenMVS is not
-    deterministic: identical runs differ by about 1 F1 point at 2 cm)."""
+    deterministic: three identical runs of one room spanned 1.4 to 3.8
+    F1 points at 2 cm, benchmark/README.md)."""
     settings = openmvs_settings(method, args)
     result.update(openmvs=settings, import_seconds=None, peak_rss_mb=None,
                   depth_maps="none: OpenMVS writes no COLMAP depth maps, so "

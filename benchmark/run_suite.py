@@ -169,7 +169,8 @@ def scene_metrics(result, kind):
         metrics["agreement"] = mean.get("agreement")
     repeats = result.get("repeats") if evaluation is not None else None
     if repeats:
-        # OpenMVS is not deterministic (about 1 F1 point from run to run):
+        # OpenMVS is not deterministic (F1 2 cm 1.4-3.8 points apart over
+        # three identical runs of one room, see README):
         # its numbers are the means over its runs, F1 with their range.
         mean, spread = repeats["mean"], repeats["range"]
         metrics["kernel_seconds"] = mean.get("densify_seconds")
