@@ -13,7 +13,8 @@ and, where the fault is recoverable, that the maps then equal those of an
 uninterrupted run byte for byte. A case that cannot run here (no tmpfs
 mount, no unprivileged user) prints `SKIP <case>: <reason>`.
 
-Usage: dvp_fault_catalogue_test.py <build_dir> <work_dir>
+Usage: dvp_fault_catalogue_test.py <build_dir> <work_dir> [case regex]
+(with a regex, only the cases whose names it matches run, e.g. 'negated|sigterm').
 """
 import fcntl
 import os
@@ -28,6 +29,7 @@ from pathlib import Path
 
 BUILD = Path(sys.argv[1]) if len(sys.argv) > 1 else Path("build")
 WORK = Path(sys.argv[2]) if len(sys.argv) > 2 else Path("/tmp/dvp_fault_catalogue")
+ONLY = re.compile(sys.argv[3]) if len(sys.argv) > 3 else None
 COLMAP = BUILD / "bin" / "colmap"
 W, H = 64, 48
 VIEWS = [f"view_{i:03d}.png" for i in range(4)]
@@ -724,6 +726,8 @@ def main():
     REFERENCE, REFERENCE_TWO_SCALES = prepare()
     for fn in CASES:
         name = fn.__name__
+        if ONLY is not None and not ONLY.search(name):
+            continue
         try:
             fn()
             results["passed"].append(name)
@@ -736,7 +740,8 @@ def main():
             print(f"FAIL {name}: {e}", flush=True)
     for line in KILLS:
         print(f"kill and resume: {line}")
-    print(f"fault catalogue: {len(CASES)} cases, {len(results['passed'])} passed, "
+    ran = sum(len(v) for v in results.values())
+    print(f"fault catalogue: {ran} cases, {len(results['passed'])} passed, "
           f"{len(results['skipped'])} skipped, {len(results['failed'])} failed "
           f"in {time.time() - start:.0f} s")
     return 1 if results["failed"] else 0
