@@ -180,6 +180,15 @@ def write_npy_zeros(path, w, h):
                      header.encode() + b"\x00" * (4 * w * h))
 
 
+def negate_mat(path):
+    """Flips the sign of every value of a COLMAP Mat file, in place."""
+    import array
+    data = path.read_bytes()
+    m = re.match(rb"(\d+)&(\d+)&(\d+)&", data)
+    values = array.array("f", data[m.end():])
+    path.write_bytes(data[:m.end()] + array.array("f", (-v for v in values)).tobytes())
+
+
 def tmpfs(path, size):
     """Mounts a tmpfs of `size` at path, or raises Skip with the reason."""
     path.mkdir(parents=True, exist_ok=True)
@@ -362,6 +371,12 @@ def pm_resume_wrong_size_depth_map():
 @case
 def pm_resume_nan_depth_map():
     damaged_final_map("pm_nan_depth", lambda p: write_mat(p, W, H, 1, float("nan")))
+
+
+@case
+def pm_resume_negated_depth_map():
+    # Finite, of the right size, and wrong: no run writes a negative depth.
+    damaged_final_map("pm_negated_depth", negate_mat)
 
 
 @case

@@ -1,6 +1,7 @@
 // Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 #include "colmap/mvs/dvp/priors/prior_io.h"
 
+#include "colmap/mvs/dvp/util/depth_values.h"
 #include "colmap/mvs/dvp/util/mat_file.h"
 #include "colmap/mvs/dvp/util/png_file.h"
 #include "colmap/mvs/dvp/util/gray_image.h"
@@ -211,9 +212,8 @@ std::string CheckPriorOutputs(const std::string& priors_dir,
     if (depth.width != width || depth.height != height) {
       return size_error(depth_path, depth.width, depth.height);
     }
-    for (const float value : depth.data) {
-      if (!std::isfinite(value)) return depth_path + " holds NaN or infinite values";
-    }
+    const std::string bad_depth = DescribeInvalidDepths(depth.data, depth.width, depth_path);
+    if (!bad_depth.empty()) return bad_depth;
   } catch (const std::exception& error) {
     return error.what();
   }

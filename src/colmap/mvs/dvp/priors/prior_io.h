@@ -98,7 +98,7 @@ bool PriorOutputsExist(const std::string& priors_dir,
 
 // Why the image's prior is no finished output, or "" when it is: the label
 // map, edge map and depth must all exist, read strictly, be width x height
-// (the image's size) and hold finite values.
+// (the image's size) and hold finite values, the depth no negative one.
 std::string CheckPriorOutputs(const std::string& priors_dir,
                               const std::string& image_name,
                               int width,

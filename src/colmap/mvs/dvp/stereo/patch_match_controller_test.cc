@@ -558,6 +558,40 @@ TEST_F(DvpPatchMatchTest, AnImageOfAnotherSizeThanItsCameraIsNamed) {
       << error;
 }
 
+// Finite and of the right size, yet no depth map: no run writes a negative
+// depth, so resume recomputes it (from the other two's final maps, as any
+// problem recomputed alone: not to the same bytes).
+TEST_F(DvpPatchMatchTest, ResumeRecomputesANegatedDepthMap) {
+  ASSERT_EQ(RunAndCatch(), "");
+  const std::vector<std::string> good = ReadAllMaps();
+  Mat<float> depth;
+  depth.Read(Map("depth_maps", "view1.png", "geometric"));
+  float* values = depth.GetPtr();
+  for (size_t i = 0; i < depth.GetData().size(); ++i) values[i] = -values[i];
+  depth.Write(Map("depth_maps", "view1.png", "geometric"));
+  EXPECT_EQ(RunDvpPatchMatch(options_, root_.string()).num_skipped, 2);
+  depth.Read(Map("depth_maps", "view1.png", "geometric"));
+  const std::vector<float>& redone = depth.GetData();
+  EXPECT_EQ(std::count_if(redone.begin(), redone.end(), [](float d) { return d < 0; }), 0);
+  EXPECT_GT(std::count_if(redone.begin(), redone.end(), [](float d) { return d > 0; }), 1500);
+  const std::vector<std::string> after = ReadAllMaps();
+  EXPECT_TRUE(after[3] == good[3] && after[5] == good[5]);  // view0's and view2's, untouched
+}
+
+TEST_F(DvpPatchMatchTest, ANegativePriorDepthIsNamed) {
+  for (int i = 0; i < 3; ++i) {
+    const std::string name = "view" + std::to_string(i) + ".png";
+    WriteLabels(name, kW, kH);
+    Mat<float> coarse(kW, kH, 1);
+    coarse.Fill(i == 2 ? -2.0f : 2.0f);
+    coarse.Write((root_ / "stereo" / "dvp_priors" / (name + ".depth.bin")).string());
+  }
+  const std::string error = RunAndCatch();
+  EXPECT_NE(error.find("view2.png.depth.bin holds 6912 negative depths"), std::string::npos)
+      << error;
+  EXPECT_NE(error.find("--DvpPriors.overwrite 1"), std::string::npos) << error;
+}
+
 INSTANTIATE_TEST_SUITE_P(GpuIndex, DvpMultiWorkerTest, ::testing::Values("0,0", "0,1"),
                          [](const auto& info) { return std::string(info.param[2] == '0' ? "TwoWorkersOneGpu" : "TwoGpus"); });
 

@@ -8,6 +8,7 @@
 #include "colmap/mvs/dvp/priors/prior_io.h"
 #include "colmap/mvs/dvp/stereo/image_pyramid.h"
 #include "colmap/mvs/dvp/util/atomic_file.h"
+#include "colmap/mvs/dvp/util/depth_values.h"
 #include "colmap/mvs/dvp/util/gray_image.h"
 #include "colmap/mvs/dvp/util/mat_file.h"
 #include "colmap/util/misc.h"
@@ -26,9 +27,11 @@ HostImage ToHostImage(Grid<float> grid) {
   return image;
 }
 
-// Why `path` is no map of width x height x depth, or "".
+// Why `path` is no map of width x height x depth, or "". A depth map's
+// values must also be depths (0 or positive): finite alone let a negated
+// map pass as finished.
 std::string CheckMapFile(const std::string& path, const char* what, int width, int height,
-                         int depth) {
+                         int depth, bool holds_depths) {
   if (!ExistsFile(path)) return path + " is missing";
   FloatMat mat;
   try {
@@ -40,6 +43,7 @@ std::string CheckMapFile(const std::string& path, const char* what, int width, i
     return StringPrintf("%s is %dx%dx%d, not %dx%dx%d (its image's working size)", path.c_str(),
                         mat.width, mat.height, mat.depth, width, height, depth);
   }
+  if (holds_depths) return DescribeInvalidDepths(mat.data, width, path);
   for (const float v : mat.data) {
     if (!std::isfinite(v)) return path + " holds NaN or infinite values";
   }
@@ -175,6 +179,13 @@ HostImage DvpWorkspace::ReadPriorMap(const std::string& path, bool labels, int i
                                "colmap dvp_prior_extractor.");
     }
   }
+  // The prior's depth is metric camera z (0: none); a negative one would
+  // set depth ranges and initial planes behind the camera.
+  const std::string bad_depth = labels ? "" : DescribeInvalidDepths(map.data, map.width, path);
+  if (!bad_depth.empty()) {
+    throw std::runtime_error(bad_depth + ". Rerun colmap dvp_prior_extractor with "
+                             "--DvpPriors.overwrite 1.");
+  }
   const Image& image = model_.GetImage(image_idx);
   return ResampleNearest(map, static_cast<int>(image.GetWidth()),
                          static_cast<int>(image.GetHeight()));
@@ -203,9 +214,11 @@ void DvpWorkspace::RemoveTemporariesOfDeadRuns() const {
 std::string DvpWorkspace::CheckMaps(int image_idx, MapType type) const {
   const Image& image = model_.GetImage(image_idx);
   const int w = static_cast<int>(image.GetWidth()), h = static_cast<int>(image.GetHeight());
-  const std::string depth = CheckMapFile(DepthMapPath(image_idx, type), "depth map", w, h, 1);
+  const std::string depth =
+      CheckMapFile(DepthMapPath(image_idx, type), "depth map", w, h, 1, /*holds_depths=*/true);
   if (!depth.empty()) return depth;
-  return CheckMapFile(NormalMapPath(image_idx, type), "normal map", w, h, 3);
+  return CheckMapFile(NormalMapPath(image_idx, type), "normal map", w, h, 3,
+                      /*holds_depths=*/false);
 }
 
 HostImage DvpWorkspace::ReadDepthMap(int image_idx, MapType type) const {

@@ -59,7 +59,7 @@ class DvpWorkspace {
   bool HasPriors() const;
   // The prior's label map and aligned depth of an image, resampled to its
   // working size. Throw naming the file when it is missing, of another
-  // image's aspect ratio, or corrupt.
+  // image's aspect ratio, or corrupt (non-finite values, negative depths).
   HostImage ReadLabels(int image_idx) const;
   HostImage ReadPriorDepth(int image_idx) const;
 
@@ -74,7 +74,8 @@ class DvpWorkspace {
   void RemoveTemporariesOfDeadRuns() const;
   // Why the maps of an image are no finished output, or "" when they are:
   // a missing or corrupt file, a size other than the image's working size,
-  // non-finite values, or a depth map without its normal map.
+  // non-finite values, a negative depth, or a depth map without its normal
+  // map.
   std::string CheckMaps(int image_idx, MapType type) const;
   // A finished problem's depth map (resume), read as strictly as the priors.
   HostImage ReadDepthMap(int image_idx, MapType type) const;
