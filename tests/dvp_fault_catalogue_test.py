@@ -180,6 +180,16 @@ def write_npy_zeros(path, w, h):
                      header.encode() + b"\x00" * (4 * w * h))
 
 
+def write_npy(path, w, h, value_at):
+    """A float32 .npy of shape (h, w) holding value_at(x, y)."""
+    import struct
+    header = "{'descr': '<f4', 'fortran_order': False, 'shape': (%d, %d), }" % (h, w)
+    header += " " * (63 - len(header)) + "\n"
+    data = b"".join(struct.pack("<f", value_at(x, y)) for y in range(h) for x in range(w))
+    path.write_bytes(b"\x93NUMPY\x01\x00" + len(header).to_bytes(2, "little") +
+                     header.encode() + data)
+
+
 def negate_mat(path):
     """Flips the sign of every value of a COLMAP Mat file, in place."""
     import array
@@ -642,6 +652,22 @@ def ex_all_zero_monocular_map():
     expect_names(out, f"Image {VIEWS[0]}: no positive scale maps its monocular map onto its")
     warning = next(line for line in out.splitlines() if f"Image {VIEWS[0]}:" in line)
     expect("need" not in warning, "the warning still contradicts itself", warning)
+    assert_clean(ws)
+
+
+@case
+def ex_all_negative_monocular_map():
+    # Depth Anything's relative inverse depth is >= 0: an all-negative map is
+    # a negated one, which a positive-scale fit would turn inside out.
+    ws = fresh("ex_negative_mono", "bare")
+    path = ws / "mono_depth" / f"{Path(VIEWS[0]).stem}.npy"
+    write_npy(path, W, H, lambda x, y: -(0.5 + 0.01 * x + 0.002 * y))
+    rc, out = ex(ws)
+    expect_rc(rc, False, out)
+    expect_names(out, f"Depth map {path} holds no positive value ({W * H} of {W * H} pixels "
+                 "negative", "it is negated", "--DvpPriors.mono_depth_type depth")
+    expect(not (ws / "stereo" / "dvp_priors" / f"{VIEWS[0]}.labels.bin").exists(),
+           "a prior was written from the negated map", out)
     assert_clean(ws)
 
 

@@ -16,6 +16,7 @@
 #include <limits>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 
 #include <FreeImage.h>
 
@@ -383,6 +384,28 @@ float SampleBilinear(const Grid<float>& map, const double x, const double y) {
   const double v = (1 - fy) * ((1 - fx) * map(x0, y0) + fx * map(x1, y0)) +
                    fy * ((1 - fx) * map(x0, y1) + fx * map(x1, y1));
   return static_cast<float>(v);  // NaN taps propagate
+}
+
+void CheckNotNegated(const Grid<float>& map, const MapKind kind, const std::string& path) {
+  size_t num_negative = 0;
+  float lowest = 0, highest = -std::numeric_limits<float>::infinity();
+  for (const float value : map.data) {
+    num_negative += value < 0;
+    lowest = std::min(lowest, value);
+    highest = std::max(highest, value);
+  }
+  if (num_negative == 0 || highest > 0) return;
+  const bool depth = kind == MapKind::kDepth;
+  std::ostringstream why;
+  why << "Depth map " << path << " holds no positive value (" << num_negative << " of "
+      << map.data.size() << " pixels negative, from " << lowest << " to " << highest
+      << "): it is negated. "
+      << (depth ? "A depth is positive; save the depth with its sign (or pass "
+                  "--DvpPriors.mono_depth_type inverse_depth if it holds inverse depth)."
+                : "Relative inverse depth (Depth Anything V2) is >= 0 and larger nearer; "
+                  "save the network's output with its sign (or pass "
+                  "--DvpPriors.mono_depth_type depth if it holds depth).");
+  throw std::invalid_argument(why.str());
 }
 
 Grid<float> ToInverseDepth(const Grid<float>& map, const MapKind kind) {

@@ -46,9 +46,22 @@ Grid<float> ResampleToSize(const Grid<float>& map,
                            int height,
                            const std::string& path);
 
+// What a map's values are.
+enum class MapKind { kInverseDepth, kDepth };
+
+// Throws std::invalid_argument naming `path` when the map holds a negative
+// value and no positive one: a negated map. Depth is positive, and the
+// relative inverse depth of Depth Anything V2 (or MiDaS) is >= 0 and larger
+// nearer (the networks end in a ReLU), so neither kind is ever all <= 0
+// with a sign; aligned with a positive scale, a negated map would fit only
+// by accident (a flat wall) and turn near into far everywhere else. An
+// all-zero map is not negated, only empty: its alignment fails and says so.
+// A map with some negative values (an affine-invariant map shifted below
+// zero) passes: its scale and shift are fitted.
+void CheckNotNegated(const Grid<float>& map, MapKind kind, const std::string& path);
+
 // Turns raw map values into inverse depth: inverse-depth maps pass through,
 // depth maps become 1/d with d <= 0 invalid (NaN).
-enum class MapKind { kInverseDepth, kDepth };
 Grid<float> ToInverseDepth(const Grid<float>& map, MapKind kind);
 
 // An SfM point seen in the image: pixel position (COLMAP convention, the

@@ -203,6 +203,28 @@ TEST(MonoDepth, InverseDepthConversionMarksInvalidDepth) {
   EXPECT_EQ(ToInverseDepth(depth, MapKind::kInverseDepth).data, depth.data);
 }
 
+TEST(MonoDepth, ANegatedMapIsRefusedNamingItsFile) {
+  Grid<float> negated(2, 2);
+  negated.data = {-0.5f, -0.25f, 0.0f, -1.0f};
+  ExpectThrowNaming([&] { CheckNotNegated(negated, MapKind::kInverseDepth, "m/v.npy"); },
+                    "Depth map m/v.npy holds no positive value (3 of 4 pixels negative");
+  ExpectThrowNaming([&] { CheckNotNegated(negated, MapKind::kInverseDepth, "m/v.npy"); },
+                    "--DvpPriors.mono_depth_type depth");
+  ExpectThrowNaming([&] { CheckNotNegated(negated, MapKind::kDepth, "d.bin"); },
+                    "A depth is positive");
+}
+
+TEST(MonoDepth, ZeroAndPartlyNegativeMapsAreNotNegated) {
+  // All zero: empty, not negated (the alignment reports it). Partly
+  // negative: an affine-invariant map shifted below zero, which the
+  // alignment's shift undoes.
+  EXPECT_NO_THROW(CheckNotNegated(Grid<float>(3, 2, 0.0f), MapKind::kInverseDepth, "z.npy"));
+  Grid<float> shifted(3, 1);
+  shifted.data = {-0.2f, 0.1f, 0.4f};
+  EXPECT_NO_THROW(CheckNotNegated(shifted, MapKind::kInverseDepth, "s.npy"));
+  EXPECT_NO_THROW(CheckNotNegated(shifted, MapKind::kDepth, "s.bin"));
+}
+
 TEST(MonoDepth, AlignmentRecoversKnownScaleAndShift) {
   // True inverse depth of a slanted plane; the "monocular" map is
   // (w - t) / s, with outliers among the SfM points.

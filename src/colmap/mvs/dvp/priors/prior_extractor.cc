@@ -91,7 +91,9 @@ ImagePriorInput LoadCoarseInput(const Workspace& workspace,
         << ".{npy,pfm,png,bin} and the same without the image extension). "
            "Run tools/depth_anything_v2.py on the workspace, or pass "
            "--DvpPriors.coarse_depth_source depth_maps.";
-    raw = ToInverseDepth(ReadScalarMap(depth_path), workspace.mono_kind);
+    const Grid<float> map = ReadScalarMap(depth_path);
+    CheckNotNegated(map, workspace.mono_kind, depth_path);
+    raw = ToInverseDepth(map, workspace.mono_kind);
   } else {
     depth_path = FindDepthMapFile(workspace.depth_maps_dir, image.Name());
     THROW_CHECK(!depth_path.empty())
@@ -100,7 +102,9 @@ ImagePriorInput LoadCoarseInput(const Workspace& workspace,
         << ".geometric.bin and .photometric.bin). Run patch_match_stereo "
            "first, or provide monocular maps in "
         << workspace.mono_dir << ".";
-    raw = ToInverseDepth(ReadFloatMat(depth_path), MapKind::kDepth);
+    const Grid<float> map = ReadFloatMat(depth_path);
+    CheckNotNegated(map, MapKind::kDepth, depth_path);
+    raw = ToInverseDepth(map, MapKind::kDepth);
     input.metric = true;
   }
   input.inverse_depth = ResampleToSize(raw, static_cast<int>(camera.width),
