@@ -671,6 +671,18 @@ def ex_all_negative_monocular_map():
     assert_clean(ws)
 
 
+@case
+def pm_prior_path_that_does_not_exist():
+    ws = fresh("pm_prior_path")
+    missing = ws / "no_such_priors"
+    rc, out = pm(ws, "--DvpPatchMatchStereo.prior_path", missing)
+    expect_rc(rc, False, out)
+    expect_names(out, f"--DvpPatchMatchStereo.prior_path {missing} does not exist",
+                 "Fix the path, or leave it empty")
+    expect(not maps(ws), "maps written without the prior that was asked for", out)
+    assert_clean(ws)
+
+
 # Concurrency: one process at a time per workspace, the others refused.
 
 @case

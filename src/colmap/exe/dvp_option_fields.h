@@ -92,7 +92,8 @@ void VisitDvpPatchMatchOptionFields(Visitor&& visit) {
   visit("filter_geom_consistency_max_error", DVP_FIELD(kernel.filter_max_reproj_error), "");
   visit("filter_max_rel_depth_diff", DVP_FIELD(kernel.filter_max_rel_depth_diff), "");
   visit("prior_path", DVP_FIELD(prior_path),
-        "Priors of dvp_prior_extractor; empty: <workspace>/stereo/dvp_priors");
+        "Priors of dvp_prior_extractor (a folder that must exist); empty: "
+        "<workspace>/stereo/dvp_priors, without priors when it is absent");
   visit("init_from_prior_depth", DVP_FIELD(init_from_prior_depth),
         "First pass starts from the prior's coarse depth and normals, not random planes (ours)");
   visit("paper_configuration", DVP_FIELD(paper_configuration),

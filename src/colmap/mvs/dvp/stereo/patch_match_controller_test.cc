@@ -592,6 +592,17 @@ TEST_F(DvpPatchMatchTest, ANegativePriorDepthIsNamed) {
   EXPECT_NE(error.find("--DvpPriors.overwrite 1"), std::string::npos) << error;
 }
 
+// The default prior folder may be absent (a run before dvp_prior_extractor);
+// one the user names must exist.
+TEST_F(DvpPatchMatchTest, AGivenPriorPathThatDoesNotExistIsAnError) {
+  options_.prior_path = (root_ / "no_such_priors").string();
+  const std::string error = RunAndCatch();
+  EXPECT_NE(error.find("--DvpPatchMatchStereo.prior_path " + options_.prior_path +
+                       " does not exist"),
+            std::string::npos) << error;
+  EXPECT_FALSE(fs::exists(Map("depth_maps", "view0.png", "geometric")));
+}
+
 INSTANTIATE_TEST_SUITE_P(GpuIndex, DvpMultiWorkerTest, ::testing::Values("0,0", "0,1"),
                          [](const auto& info) { return std::string(info.param[2] == '0' ? "TwoWorkersOneGpu" : "TwoGpus"); });
 

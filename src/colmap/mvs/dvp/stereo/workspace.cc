@@ -75,6 +75,14 @@ DvpWorkspace::DvpWorkspace(const std::string& workspace_path,
   if (!ExistsDir(workspace_path)) {
     throw std::runtime_error("Workspace " + workspace_path + " does not exist.");
   }
+  // A prior folder the user named must exist: without it the run would
+  // finish without the prior, as one before dvp_prior_extractor does, and a
+  // typing error would pass for a result. The default folder may be absent.
+  if (!prior_path.empty() && !ExistsDir(prior_path)) {
+    throw std::runtime_error("--DvpPatchMatchStereo.prior_path " + prior_path +
+                             " does not exist (or is no folder). Fix the path, or leave it "
+                             "empty for " + PriorsDirectory(workspace_path) + ".");
+  }
   stereo_dir_ = JoinPaths(workspace_path, "stereo");
   config_path_ = config_path.empty() ? JoinPaths(stereo_dir_, "patch-match.cfg") : config_path;
   priors_dir_ = prior_path.empty() ? PriorsDirectory(workspace_path) : prior_path;

@@ -35,8 +35,9 @@ class DvpWorkspace {
   // folders and checks that they are writable, removes what killed runs
   // left there (temporaries), and reads the model with its cameras
   // downsized to max_image_size (> 0). An empty config_path is
-  // stereo/patch-match.cfg, an empty prior_path stereo/dvp_priors. Throws
-  // naming the file and the fix. A run of one shard (`shard` not All())
+  // stereo/patch-match.cfg, an empty prior_path stereo/dvp_priors (which
+  // may be absent: a run without priors); a prior_path given must exist.
+  // Throws naming the file and the fix. A run of one shard (`shard` not All())
   // shares the lock with the other shards, holds its shard's lock and
   // leaves the temporaries alone: their writers may run on other hosts.
   DvpWorkspace(const std::string& workspace_path, const std::string& workspace_format,
