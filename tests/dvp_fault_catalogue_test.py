@@ -683,6 +683,55 @@ def pm_prior_path_that_does_not_exist():
     assert_clean(ws)
 
 
+def text_model_beside_binary(ws, drop_last_image):
+    """Writes sparse/*.txt beside sparse/*.bin; with drop_last_image, the
+    text model lacks the binary's last image (a stale or edited copy)."""
+    sparse = ws / "sparse"
+    rc, out = run(["model_converter", "--input_path", sparse, "--output_path", sparse,
+                   "--output_type", "TXT"])
+    expect(rc == 0, "model_converter failed", out)
+    if drop_last_image:
+        lines = (sparse / "images.txt").read_text().splitlines(keepends=True)
+        header = [l for l in lines if l.startswith("#")]
+        body = [l for l in lines if not l.startswith("#")]
+        n = len(body) // 2
+        header = [re.sub(r"# Number of images: \d+", f"# Number of images: {n - 1}", l)
+                  for l in header]
+        (sparse / "images.txt").write_text("".join(header + body[:2 * (n - 1)]))
+
+
+def disagreeing_models(name, command):
+    ws = fresh(name, "bare" if command is ex else "base")
+    text_model_beside_binary(ws, drop_last_image=True)
+    rc, out = command(ws)
+    expect_rc(rc, False, out)
+    sparse = ws / "sparse"
+    expect_names(out, f"{sparse / 'images.bin'} holds {len(VIEWS)} images but "
+                 f"{sparse / 'images.txt'} says {len(VIEWS) - 1}", "two models that disagree")
+    assert_clean(ws)
+
+
+@case
+def pm_binary_and_text_models_that_disagree():
+    disagreeing_models("pm_two_models", pm)
+
+
+@case
+def ex_binary_and_text_models_that_disagree():
+    disagreeing_models("ex_two_models", ex)
+
+
+@case
+def pm_binary_and_text_copies_of_one_model():
+    ws = fresh("pm_model_copies", "done")
+    text_model_beside_binary(ws, drop_last_image=False)
+    rc, out = pm(ws)
+    expect_rc(rc, True, out)
+    sparse = ws / "sparse"
+    expect_names(out, "holds a binary and a text model",
+                 f"{sparse / 'images.bin'} beside {sparse / 'images.txt'}", "reading the binary one")
+
+
 # Concurrency: one process at a time per workspace, the others refused.
 
 @case

@@ -281,6 +281,7 @@ CompactSparseModel CompactFromReconstruction(const Reconstruction& reconstructio
 CompactSparseModel ReadCompactSparseModel(const std::string& sparse_dir) {
   const SparseModelFiles files = FindSparseModelFiles(sparse_dir);
   if (files.text) return CompactFromReconstruction(ReadSparseModel(sparse_dir));
+  CheckNoDisagreeingModel(files);
   return ReadBinaryModel(files);
 }
 

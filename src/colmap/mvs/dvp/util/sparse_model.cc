@@ -1,7 +1,6 @@
 // Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 #include "colmap/mvs/dvp/util/sparse_model.h"
 
-#include <fstream>
 #include <functional>
 
 #include "colmap/mvs/dvp/util/sparse_model_errors.h"
@@ -21,20 +20,8 @@ void ReadPart(const std::string& path,
   }
 }
 
-// The count of a text file's header line, `# Number of <what>: N`; -1 when
-// the file has none.
-long HeaderCount(const std::string& path, const std::string& what) {
-  std::ifstream file(path);
-  const std::string prefix = "# Number of " + what + ": ";
-  std::string line;
-  while (std::getline(file, line) && !line.empty() && line[0] == '#') {
-    if (line.rfind(prefix, 0) == 0) return std::atol(line.c_str() + prefix.size());
-  }
-  return -1;
-}
-
 void CheckCount(const std::string& path, const std::string& what, size_t count) {
-  const long expected = HeaderCount(path, what);
+  const long expected = TextHeaderCount(path, what);
   if (expected >= 0 && static_cast<size_t>(expected) != count) {
     ThrowCountMismatch(path, what, expected, count);
   }
@@ -65,6 +52,7 @@ void CheckReferences(const Reconstruction& model, const SparseModelFiles& files)
 
 Reconstruction ReadSparseModel(const std::string& sparse_dir) {
   const SparseModelFiles files = FindSparseModelFiles(sparse_dir);
+  CheckNoDisagreeingModel(files);
   Reconstruction model;
   if (files.text) {
     ReadPart(files.cameras, [&](const std::string& p) { ReadCamerasText(model, p); });

@@ -1,9 +1,16 @@
 // Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 #include "colmap/mvs/dvp/util/sparse_model_errors.h"
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "colmap/util/endian.h"
+#include "colmap/util/logging.h"
 
 namespace colmap {
 namespace mvs {
@@ -44,6 +51,67 @@ SparseModelFiles FindSparseModelFiles(const std::string& dir) {
   (Failure() << "No sparse model in " << dir
              << ": it needs cameras, images and points3D, all .bin or all .txt.")
       .Throw();
+}
+
+long TextHeaderCount(const std::string& path, const std::string& what) {
+  std::ifstream file(path);
+  const std::string prefix = "# Number of " + what + ": ";
+  std::string line;
+  while (std::getline(file, line) && !line.empty() && line[0] == '#') {
+    if (line.rfind(prefix, 0) == 0) return std::atol(line.c_str() + prefix.size());
+  }
+  return -1;
+}
+
+namespace {
+
+// The entries a binary file says it holds (its first uint64), -1 if it is
+// too short to say.
+long BinaryCount(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  uint64_t count = 0;
+  if (!file.read(reinterpret_cast<char*>(&count), sizeof(count))) return -1;
+  return static_cast<long>(LittleEndianToNative(count));
+}
+
+std::string OtherFormat(const std::string& path, bool text) {
+  return fs::path(path).replace_extension(text ? ".bin" : ".txt").string();
+}
+
+}  // namespace
+
+void CheckNoDisagreeingModel(const SparseModelFiles& files) {
+  const std::pair<const std::string*, const char*> parts[] = {
+      {&files.cameras, "cameras"}, {&files.images, "images"}, {&files.points, "points"}};
+  std::vector<std::string> both;
+  bool other_newer = false;
+  for (const auto& [read, what] : parts) {
+    const std::string other = OtherFormat(*read, files.text);
+    if (!fs::is_regular_file(other)) continue;
+    const std::string& binary = files.text ? other : *read;
+    const std::string& text = files.text ? *read : other;
+    const long binary_count = BinaryCount(binary), text_count = TextHeaderCount(text, what);
+    if (binary_count >= 0 && text_count >= 0 && binary_count != text_count) {
+      throw std::invalid_argument(
+          binary + " holds " + std::to_string(binary_count) + " " + what + " but " + text +
+          " says " + std::to_string(text_count) + ": the sparse folder holds two models that "
+          "disagree, and " + *read + " would be read. Remove (or move away) the stale one; "
+          "colmap model_converter turns one format into the other.");
+    }
+    both.push_back(*read + " beside " + other);
+    std::error_code other_error, read_error;
+    const auto other_time = fs::last_write_time(other, other_error);
+    const auto read_time = fs::last_write_time(*read, read_error);
+    other_newer = other_newer || (!other_error && !read_error && other_time > read_time);
+  }
+  if (both.empty()) return;
+  std::string list;
+  for (const std::string& pair : both) list += (list.empty() ? "" : ", ") + pair;
+  LOG(WARNING) << "The sparse folder holds a binary and a text model (" << list
+               << "): reading the " << (files.text ? "text" : "binary")
+               << " one. Their entry counts agree, but nothing else was compared"
+               << (other_newer ? ", and the other one is newer (edited since?)" : "")
+               << "; remove the model you do not mean.";
 }
 
 void ThrowUnreadable(const std::string& path, const std::string& why) {

@@ -22,6 +22,18 @@ struct SparseModelFiles {
 // Reconstruction::Read); throws when neither.
 SparseModelFiles FindSparseModelFiles(const std::string& sparse_dir);
 
+// The count of a text file's header line, `# Number of <what>: N`; -1 when
+// the file has none.
+long TextHeaderCount(const std::string& path, const std::string& what);
+
+// When sparse/ holds the other format's file of a part beside the one read
+// (images.txt beside images.bin, say), COLMAP's reader silently takes the
+// binary one. Entry counts are cheap to compare (a binary file's first 8
+// bytes, a text file's header): files whose counts differ are two models,
+// and throw naming both; equal counts (model_converter's copy, or a text
+// file edited in place) are read with a warning naming both files.
+void CheckNoDisagreeingModel(const SparseModelFiles& files);
+
 // `path` could not be read for `why`: it is truncated or corrupt.
 [[noreturn]] void ThrowUnreadable(const std::string& path, const std::string& why);
 // A text file's header says it holds `expected` entries of `what`.

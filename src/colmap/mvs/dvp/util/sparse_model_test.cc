@@ -65,6 +65,27 @@ TEST(SparseModel, AMissingFileAndGarbageAreNamed) {
             std::string::npos) << ErrorOf(garbage);
 }
 
+// A text model written beside a binary one of fewer images: two models,
+// refused naming both files; the same model in both formats is read.
+TEST(SparseModel, BinaryAndTextModelsThatDisagreeAreNamed) {
+  const fs::path dir = WriteModel("both_formats", /*text=*/false);
+  const fs::path other =
+      testing::WriteSparseModel("both_formats_text", /*text=*/true, /*num_images=*/2);
+  for (const char* name : {"cameras.txt", "images.txt", "points3D.txt"}) {
+    fs::copy_file(other / name, dir / name);
+  }
+  const std::string error = ErrorOf(dir);
+  EXPECT_NE(error.find((dir / "images.bin").string() + " holds 3 images but " +
+                       (dir / "images.txt").string() + " says 2"),
+            std::string::npos) << error;
+  EXPECT_NE(error.find("Remove (or move away) the stale one"), std::string::npos) << error;
+  const fs::path same = WriteModel("both_formats_text_same", /*text=*/true);
+  for (const char* name : {"cameras.txt", "images.txt", "points3D.txt"}) {
+    fs::copy_file(same / name, dir / name, fs::copy_options::overwrite_existing);
+  }
+  EXPECT_EQ(ErrorOf(dir), "");
+}
+
 }  // namespace
 }  // namespace dvp
 }  // namespace mvs
