@@ -732,6 +732,81 @@ def pm_binary_and_text_copies_of_one_model():
                  f"{sparse / 'images.bin'} beside {sparse / 'images.txt'}", "reading the binary one")
 
 
+# Interrupted by a signal: one line, the shell's status, and a rerun resumes.
+
+def interrupt_when(command, ws, extra, condition, sig):
+    """Starts command, sends sig once condition(ws) holds; (rc, output)."""
+    p = subprocess.Popen([str(COLMAP), command, "--workspace_path", str(ws)] + list(extra),
+                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    while p.poll() is None and not condition(ws):
+        time.sleep(0.001)
+    p.send_signal(sig)
+    out = p.communicate()[0]
+    if p.returncode == 0:
+        raise MissedKillPoint()
+    return p.returncode, out
+
+
+def expect_quiet_interruption(rc, out, command, sig):
+    name = signal.Signals(sig).name
+    expect(rc == 128 + sig, f"exit code {rc}, expected {128 + sig} (128 + {name})", out)
+    expect_names(out, f"{command} interrupted ({name}); rerun the same command to resume.")
+    for crash in ("*** ", "stack trace", "@ 0x"):
+        expect(crash not in out, f"the output reads like a crash ({crash!r})", out)
+
+
+def interrupted_in_fresh(name, src, command, extra, condition, sig):
+    """A fresh workspace with command interrupted by sig; starts over when
+    the run ends before the signal. Returns (ws, rc, output)."""
+    for attempt in range(KILL_ATTEMPTS):
+        ws = fresh(name, src)
+        try:
+            return (ws,) + interrupt_when(command, ws, extra, condition, sig)
+        except MissedKillPoint:
+            pass
+    raise CaseFailure(f"the run finished before the signal, {KILL_ATTEMPTS} times")
+
+
+def pm_interrupted(name, sig):
+    ws, rc, out = interrupted_in_fresh(name, "base", "dvp_patch_match_stereo", PM,
+                                       has("dvp_resume/*.pass0.bin"), sig)
+    expect_quiet_interruption(rc, out, "dvp_patch_match_stereo", sig)
+    rc, out = pm(ws)
+    expect_rc(rc, True, out)
+    expect_names(out, "Resuming an interrupted run at pass")
+    expect_reference_maps(ws, REFERENCE, out)
+    assert_clean(ws)
+
+
+@case
+def pm_sigterm_ends_quietly_and_resumes():
+    pm_interrupted("pm_sigterm", signal.SIGTERM)
+
+
+@case
+def pm_sigint_ends_quietly_and_resumes():
+    pm_interrupted("pm_sigint", signal.SIGINT)
+
+
+@case
+def ex_sigterm_ends_quietly_and_resumes():
+    def locked(ws):
+        lock = ws / "stereo" / ".dvp_prior_extractor.lock"
+        return lock.exists() and lock.read_text().strip() != ""
+    ws, rc, out = interrupted_in_fresh("ex_sigterm", "bare", "dvp_prior_extractor", [], locked,
+                                       signal.SIGTERM)
+    expect_quiet_interruption(rc, out, "dvp_prior_extractor", signal.SIGTERM)
+    rc, out = ex(ws)
+    expect_rc(rc, True, out)
+    base = WORK / "base" / "stereo" / "dvp_priors"
+    for view in VIEWS:
+        for suffix in ("labels.bin", "depth.bin", "edges.png"):
+            f = f"{view}.{suffix}"
+            expect((ws / "stereo" / "dvp_priors" / f).read_bytes() == (base / f).read_bytes(),
+                   f"{f} differs from an uninterrupted run's", out)
+    assert_clean(ws)
+
+
 # Concurrency: one process at a time per workspace, the others refused.
 
 @case

@@ -9,6 +9,7 @@
 #include "colmap/exe/dvp_dense_stereo.h"
 #include "colmap/exe/dvp_options.h"
 #include "colmap/mvs/dvp/stereo/patch_match_controller.h"
+#include "colmap/mvs/dvp/util/interrupt.h"
 #include "colmap/util/logging.h"
 
 namespace colmap {
@@ -29,6 +30,8 @@ int RunDvpPatchMatchStereo(int argc, char** argv) {
   if (HasProjectPath(argc, argv)) AddProjectFileSections(&options, kDvpPatchMatchSection);
   options.Parse(argc, argv);
   if (!CheckWorkspacePathGiven(workspace_path)) return EXIT_FAILURE;
+  // Here, not in the library: Python's own SIGINT handling stays as it is.
+  mvs::dvp::ExitQuietlyOnInterrupt("dvp_patch_match_stereo");
 
   try {
     mvs::dvp::RunDvpPatchMatch(o, workspace_path, workspace_format, config_path);

@@ -8,6 +8,7 @@
 #include "colmap/controllers/option_manager.h"
 #include "colmap/exe/dvp_dense_stereo.h"
 #include "colmap/exe/dvp_options.h"
+#include "colmap/mvs/dvp/util/interrupt.h"
 #include "colmap/util/logging.h"
 
 namespace colmap {
@@ -23,6 +24,8 @@ int RunDvpPriorExtractor(int argc, char** argv) {
   if (HasProjectPath(argc, argv)) AddProjectFileSections(&options, kDvpPriorSection);
   options.Parse(argc, argv);
   if (!CheckWorkspacePathGiven(workspace_path)) return EXIT_FAILURE;
+  // Here, not in the library: Python's own SIGINT handling stays as it is.
+  mvs::dvp::ExitQuietlyOnInterrupt("dvp_prior_extractor");
 
   try {
     ExtractDvpPriors(prior, workspace_path);
