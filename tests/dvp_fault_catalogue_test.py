@@ -30,6 +30,7 @@ from pathlib import Path
 BUILD = Path(sys.argv[1]) if len(sys.argv) > 1 else Path("build")
 WORK = Path(sys.argv[2]) if len(sys.argv) > 2 else Path("/tmp/dvp_fault_catalogue")
 ONLY = re.compile(sys.argv[3]) if len(sys.argv) > 3 else None
+SOURCE = Path(__file__).resolve().parent.parent
 COLMAP = BUILD / "bin" / "colmap"
 W, H = 64, 48
 VIEWS = [f"view_{i:03d}.png" for i in range(4)]
@@ -730,6 +731,69 @@ def pm_binary_and_text_copies_of_one_model():
     sparse = ws / "sparse"
     expect_names(out, "holds a binary and a text model",
                  f"{sparse / 'images.bin'} beside {sparse / 'images.txt'}", "reading the binary one")
+
+
+# Image names that would read or write outside the workspace.
+
+def rename_in_text_model(ws, old, new):
+    to_text_model(ws)
+    images = ws / "sparse" / "images.txt"
+    images.write_text(images.read_text().replace(f" {old}\n", f" {new}\n"))
+
+
+@case
+def pm_dotdot_image_name_in_the_sparse_model():
+    ws = fresh("pm_dotdot_model")
+    rename_in_text_model(ws, VIEWS[1], f"../{VIEWS[1]}")
+    rc, out = pm(ws)
+    expect_rc(rc, False, out)
+    expect_names(out, f"{ws / 'sparse' / 'images.txt'}: image name '../{VIEWS[1]}' has a '..' "
+                 "component", "would write outside the workspace")
+    expect(not maps(ws), "maps written", out)
+    assert_clean(ws)
+
+
+@case
+def ex_absolute_image_name_in_the_sparse_model():
+    ws = fresh("ex_absolute_model", "bare")
+    absolute = str(ws / "images" / VIEWS[2])
+    rename_in_text_model(ws, VIEWS[2], absolute)
+    rc, out = ex(ws)
+    expect_rc(rc, False, out)
+    expect_names(out, f"{ws / 'sparse' / 'images.txt'}: image name '{absolute}' is absolute")
+    expect(not (ws / "stereo" / "dvp_priors").exists() or
+           not any((ws / "stereo" / "dvp_priors").iterdir()), "priors written", out)
+    assert_clean(ws)
+
+
+@case
+def pm_dotdot_and_absolute_names_in_patch_match_cfg():
+    for cfg, needle in ((f"../images/{VIEWS[0]}\n__auto__, 3\n",
+                         f"patch-match.cfg:1: image name '../images/{VIEWS[0]}' has a '..' "
+                         "component"),
+                        (f"{VIEWS[0]}\n{VIEWS[1]}, /{VIEWS[2]}\n",
+                         f"patch-match.cfg:2: image name '/{VIEWS[2]}' is absolute")):
+        ws = fresh("pm_dotdot_cfg")
+        (ws / "stereo" / "patch-match.cfg").write_text(cfg)
+        rc, out = pm(ws)
+        expect_rc(rc, False, out)
+        expect_names(out, needle)
+        expect(not maps(ws), "maps written", out)
+        assert_clean(ws)
+
+
+@case
+def slurm_driver_refuses_dotdot_names_before_submitting():
+    ws = fresh("slurm_dotdot")
+    (ws / "stereo" / "patch-match.cfg").write_text(f"{VIEWS[0]}\n../{VIEWS[1]}, {VIEWS[2]}\n")
+    p = subprocess.run([sys.executable, str(SOURCE / "tools" / "dvp_slurm.py"), "--workspace",
+                        str(ws), "--colmap", str(COLMAP), "--dry-run", "--shards", "2",
+                        "--", "--DvpPatchMatchStereo.backend", "cpu"],
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=120)
+    expect_rc(p.returncode, False, p.stdout)
+    expect_names(p.stdout, f"dvp_slurm: {ws / 'stereo' / 'patch-match.cfg'}:2: image name "
+                 f"'../{VIEWS[1]}' has a '..' component")
+    expect(not (ws / "stereo" / "dvp_slurm").exists(), "the driver wrote its scripts", p.stdout)
 
 
 # Interrupted by a signal: one line, the shell's status, and a rerun resumes.

@@ -26,6 +26,7 @@ import argparse
 import json
 import shlex
 import shutil
+import struct
 import subprocess
 import sys
 from pathlib import Path
@@ -92,6 +93,76 @@ def split_options(passed, parser):
         options[section] += passed[i:i + take]
         i += take
     return options
+
+
+# --- image names -------------------------------------------------------------
+# The commands write <workspace>/stereo/<folder>/<image name>.<suffix>, so they
+# refuse an absolute name or one with a '..' component
+# (src/colmap/mvs/dvp/util/image_name.h); the driver refuses them too, before
+# it submits jobs that would each fail on them.
+
+def unsafe_name_reason(name):
+    if name.startswith("/"):
+        return "is absolute"
+    if ".." in name.split("/"):
+        return "has a '..' component"
+    return ""
+
+
+def model_image_names(sparse):
+    """(file, [names]) of the sparse model, binary when all three .bin files
+    exist (as the commands read it), else text; (None, []) without one."""
+    if all((sparse / f"{n}.bin").is_file() for n in ("cameras", "images", "points3D")):
+        path, names = sparse / "images.bin", []
+        with open(path, "rb") as f:
+            (count,) = struct.unpack("<Q", f.read(8) or b"\0" * 8)
+            for _ in range(count):
+                f.seek(4 + 7 * 8 + 4, 1)  # image id, rotation, translation, camera id
+                name = bytearray()
+                while (c := f.read(1)) not in (b"\0", b""):
+                    name += c
+                names.append(name.decode(errors="replace"))
+                (num_points,) = struct.unpack("<Q", f.read(8) or b"\0" * 8)
+                f.seek(24 * num_points, 1)  # x, y, point3D id
+        return path, names
+    path = sparse / "images.txt"
+    if not path.is_file():
+        return None, []
+    lines = [l for l in path.read_text(errors="replace").splitlines() if not l.startswith("#")]
+    # Two lines an image: the first ends with its name (which may hold spaces).
+    return path, [l.split(None, 9)[9] for l in lines[0::2] if len(l.split(None, 9)) == 10]
+
+
+def config_image_names(cfg):
+    """[(line number, name)] of patch-match.cfg's references and explicit sources."""
+    if not cfg.is_file():
+        return []
+    names, reference = [], True
+    for number, line in enumerate(cfg.read_text(errors="replace").splitlines(), 1):
+        line = line.strip()
+        if not line or line.startswith("#"):
+            continue
+        items = [line] if reference else [i.strip() for i in line.split(",")]
+        if reference or not (items[0] in ("__all__", "__auto__")):
+            names += [(number, item) for item in items if item]
+        reference = not reference
+    return names
+
+
+def check_image_names(workspace):
+    fix = (": the outputs of an image are written at <workspace>/stereo/<folder>/<image "
+           "name>.<suffix>, so it would write outside the workspace. Name the image by its "
+           "path relative to images/, without '..' (in the sparse model and in "
+           "stereo/patch-match.cfg).")
+    images, names = model_image_names(workspace / "sparse")
+    for name in names:
+        if unsafe_name_reason(name):
+            sys.exit(f"dvp_slurm: {images}: image name '{name}' {unsafe_name_reason(name)}{fix}")
+    cfg = workspace / "stereo" / "patch-match.cfg"
+    for number, name in config_image_names(cfg):
+        if unsafe_name_reason(name):
+            sys.exit(f"dvp_slurm: {cfg}:{number}: image name '{name}' "
+                     f"{unsafe_name_reason(name)}{fix}")
 
 
 # --- the schedule ------------------------------------------------------------
@@ -273,6 +344,7 @@ def submit(args, todo, home):
 def main(argv):
     args = parse_args(argv)
     home = args.workspace / "stereo" / "dvp_slurm"
+    check_image_names(args.workspace)
     passes, output = list_passes(args)
     steps = steps_of(args, passes, output)
     todo = plan(args, steps, home)

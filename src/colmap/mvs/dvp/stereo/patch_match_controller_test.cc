@@ -603,6 +603,19 @@ TEST_F(DvpPatchMatchTest, AGivenPriorPathThatDoesNotExistIsAnError) {
   EXPECT_FALSE(fs::exists(Map("depth_maps", "view0.png", "geometric")));
 }
 
+TEST_F(DvpPatchMatchTest, ImageNamesThatLeaveTheWorkspaceAreRefused) {
+  std::ofstream(root_ / "stereo" / "patch-match.cfg") << "view0.png\n__all__\n../view1.png\n__all__\n";
+  std::string error = RunAndCatch();
+  EXPECT_NE(error.find("patch-match.cfg:3: image name '../view1.png' has a '..' component"),
+            std::string::npos) << error;
+  std::ofstream(root_ / "stereo" / "patch-match.cfg", std::ios::trunc) << "view0.png\n__all__\n";
+  rec_.Image(2).SetName("/tmp/view1.png");
+  WriteSparseModel(2.0);
+  error = RunAndCatch();
+  EXPECT_NE(error.find("images.bin: image name '/tmp/view1.png' is absolute"), std::string::npos)
+      << error;
+}
+
 INSTANTIATE_TEST_SUITE_P(GpuIndex, DvpMultiWorkerTest, ::testing::Values("0,0", "0,1"),
                          [](const auto& info) { return std::string(info.param[2] == '0' ? "TwoWorkersOneGpu" : "TwoGpus"); });
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "colmap/math/math.h"
+#include "colmap/mvs/dvp/util/image_name.h"
 #include "colmap/util/logging.h"
 #include "colmap/util/string.h"
 
@@ -18,6 +19,13 @@ namespace {
 
 int ImageIdx(const StereoModel& model, const std::string& name, const std::string& path,
              int line) {
+  // Before the lookup, which would only say that the model lacks the name
+  // (the sparse readers refuse such names in the model itself).
+  const std::string unsafe = UnsafeImageNameReason(name);
+  if (!unsafe.empty()) {
+    throw std::runtime_error(path + ":" + std::to_string(line) + ": " +
+                             UnsafeImageNameMessage(name, unsafe));
+  }
   const int idx = model.FindImage(name);
   if (idx >= 0) return idx;
   throw std::runtime_error(path + ":" + std::to_string(line) + ": image '" + name +

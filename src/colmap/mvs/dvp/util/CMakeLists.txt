@@ -1,14 +1,16 @@
 # File helpers shared by the priors, the stereo controller and the benchmark's
 # evaluator: checked atomic writes, the Mat and PNG writers built on them,
-# the check of a depth map's values, the per-workspace process lock, the
-# commands' exit on SIGTERM and SIGINT, the shard selection of sharded runs,
-# the checked sparse-model readers (a Reconstruction, or the compact one of
-# dense stereo) and the workspace image reader.
+# the checks of a depth map's values and of image names, the per-workspace
+# process lock, the commands' exit on SIGTERM and SIGINT, the shard
+# selection of sharded runs, the checked sparse-model readers (a
+# Reconstruction, or the compact one of dense stereo) and the workspace
+# image reader.
 add_library(colmap_dvp_util STATIC
   grid.h
   atomic_file.h atomic_file.cc
   mat_file.h mat_file.cc
   depth_values.h depth_values.cc
+  image_name.h image_name.cc
   interrupt.h interrupt.cc
   png_file.h png_file.cc
   process_lock.h process_lock.cc
@@ -22,8 +24,8 @@ target_link_libraries(colmap_dvp_util PUBLIC colmap_util colmap_sensor colmap_sc
 
 if(DVP_TESTS_ENABLED)
   dvp_add_test(dvp_util_test
-    SRCS atomic_file_test.cc mat_file_test.cc depth_values_test.cc interrupt_test.cc
-         process_lock_test.cc sparse_model_test.cc compact_sparse_model_test.cc
-         gray_image_test.cc shard_selection_test.cc
+    SRCS atomic_file_test.cc mat_file_test.cc depth_values_test.cc image_name_test.cc
+         interrupt_test.cc process_lock_test.cc sparse_model_test.cc
+         compact_sparse_model_test.cc gray_image_test.cc shard_selection_test.cc
     LINK_LIBS colmap_dvp_util)
 endif()

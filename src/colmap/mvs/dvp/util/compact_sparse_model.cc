@@ -163,6 +163,7 @@ CompactSparseModel ReadBinaryModel(const SparseModelFiles& files) {
   {
     const std::unordered_map<camera_t, CameraEntry> cameras = ReadCameras(files.cameras);
     ForEachImage(files.images, [&](const ImageEntry& image) {
+      CheckImageName(files, image.name);
       const auto camera = cameras.find(image.camera_id);
       if (camera == cameras.end()) ThrowMissingCamera(files, image.name, image.camera_id);
       if (!view_of_image.emplace(image.image_id, static_cast<int>(model.views.size())).second) {

@@ -30,6 +30,7 @@ void CheckCount(const std::string& path, const std::string& what, size_t count) 
 void CheckReferences(const Reconstruction& model, const SparseModelFiles& files) {
   if (model.NumImages() == 0) ThrowNoImages(files);
   for (const auto& [image_id, image] : model.Images()) {
+    CheckImageName(files, image.Name());
     if (!model.ExistsCamera(image.CameraId())) {
       ThrowMissingCamera(files, image.Name(), image.CameraId());
     }

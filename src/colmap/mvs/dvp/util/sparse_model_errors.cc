@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "colmap/mvs/dvp/util/image_name.h"
 #include "colmap/util/endian.h"
 #include "colmap/util/logging.h"
 
@@ -124,6 +125,13 @@ void ThrowCountMismatch(const std::string& path, const std::string& what, long e
   (Failure() << path << " says it holds " << expected << " " << what << " but " << count
              << " were read: the file is truncated.")
       .Throw();
+}
+
+void CheckImageName(const SparseModelFiles& files, const std::string& image_name) {
+  const std::string reason = UnsafeImageNameReason(image_name);
+  if (!reason.empty()) {
+    throw std::invalid_argument(files.images + ": " + UnsafeImageNameMessage(image_name, reason));
+  }
 }
 
 void ThrowNoImages(const SparseModelFiles& files) {

@@ -40,6 +40,9 @@ void CheckNoDisagreeingModel(const SparseModelFiles& files);
 [[noreturn]] void ThrowCountMismatch(const std::string& path, const std::string& what,
                                      long expected, size_t count);
 [[noreturn]] void ThrowNoImages(const SparseModelFiles& files);
+// Throws naming files.images when `image_name` is absolute or has a `..`
+// component (util/image_name.h).
+void CheckImageName(const SparseModelFiles& files, const std::string& image_name);
 [[noreturn]] void ThrowMissingCamera(const SparseModelFiles& files, const std::string& image_name,
                                      uint32_t camera_id);
 [[noreturn]] void ThrowMissingPoint(const SparseModelFiles& files, const std::string& image_name,
