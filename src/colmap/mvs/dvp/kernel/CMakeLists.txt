@@ -24,7 +24,7 @@ endif()
 
 if(DVP_TESTS_ENABLED)
   dvp_add_test(dvp_kernel_math_test
-    SRCS pixel_math_test.cc matching_cost_test.cc epipolar_test.cc anchors_test.cc
+    SRCS pixel_math_test.cc pixel_offsets_test.cc matching_cost_test.cc epipolar_test.cc anchors_test.cc
          view_selection_test.cc geometry_priors_test.cc area_planes_test.cc
          prior_planes_test.cc
     LINK_LIBS colmap_dvp_kernel)

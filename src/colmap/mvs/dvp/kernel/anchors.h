@@ -40,7 +40,7 @@ DVP_HD float RegularViewCost(const PassContext& ctx, const PatchSampling& sampli
 // least 6 px away costs clearly more. Textureless pixels have flat curves
 // (or no valid patch at all) and come out unreliable.
 DVP_HD bool ClassifyReliable(const PassContext& ctx, int x, int y) {
-  const int idx = PixelIndex(ctx, x, y);
+  const PixelOffset idx = PixelIndex(ctx, x, y);
   const KernelParams& p = ctx.params;
   const Plane plane = ctx.state.planes[idx];
   const uint32_t mask = ctx.state.view_masks[idx];
@@ -185,9 +185,9 @@ DVP_HD bool FitAnchorPlaneRobust(const Intrinsics& K, const float* us, const flo
 // Those pixels line every depth edge, and anchors on the foreground beside
 // them were what fattened the background there.
 DVP_HD void SearchAnchors(const PassContext& ctx, int x, int y) {
-  const int idx = PixelIndex(ctx, x, y);
+  const PixelOffset idx = PixelIndex(ctx, x, y);
   const KernelParams& p = ctx.params;
-  int16_t* anchors = ctx.state.anchors + 2 * kNumAnchors * idx;
+  int16_t* anchors = ctx.state.anchors + AnchorCoordinatesOffset(idx);
   ctx.state.num_anchors[idx] = 0;
   ctx.state.anchor_planes[idx].depth = -1.0f;
   if (!p.use_anchors || ctx.state.reliable[idx]) return;
@@ -228,7 +228,7 @@ DVP_HD void SearchAnchors(const PassContext& ctx, int x, int y) {
           for (int dx = -k; dx <= k; ++dx) {
             const int ax = tx + dx, ay = ty + dy;
             if (!InImage(ctx, ax, ay) || (ax == x && ay == y)) continue;
-            const int a = PixelIndex(ctx, ax, ay);
+            const PixelOffset a = PixelIndex(ctx, ax, ay);
             if (!ctx.state.reliable[a]) continue;
             if (!any_done && ctx.state.costs[a] < any_cost) {
               any_cost = ctx.state.costs[a];
@@ -255,7 +255,7 @@ DVP_HD void SearchAnchors(const PassContext& ctx, int x, int y) {
     if (best_x < 0) continue;
     anchors[2 * num] = static_cast<int16_t>(best_x);
     anchors[2 * num + 1] = static_cast<int16_t>(best_y);
-    ctx.state.anchor_masks[kNumAnchors * idx + num] =
+    ctx.state.anchor_masks[AnchorMasksOffset(idx) + num] =
         ctx.state.view_masks[PixelIndex(ctx, best_x, best_y)];
     us[num] = static_cast<float>(best_x);
     vs[num] = static_cast<float>(best_y);

@@ -88,7 +88,7 @@ DVP_HD float RefSample(const PatchSampling& s, const RefPatch& patch, int ox, in
   const int px = patch.x + ox, py = patch.y + oy;
   if (px < 0 || py < 0 || px >= s.ref.width || py >= s.ref.height) return 0.0f;
   if (s.labels != nullptr && patch.label >= 0) {
-    const float l = s.labels[py * s.ref.width + px];
+    const float l = s.labels[RowMajorOffset(px, py, s.ref.width)];
     if (l >= 0 && l != patch.label) return 0.0f;
   }
   if (patch.on_prior_surface && OffPriorSurface(s.prior, px, py)) return 0.0f;

@@ -37,7 +37,8 @@ struct PixelState {
   // Views with a positive view-selection weight at the last update.
   uint32_t* view_masks = nullptr;
   uint8_t* reliable = nullptr;
-  // kNumAnchors (x, y) pairs per pixel, and how many are set.
+  // kNumAnchors (x, y) pairs per pixel, and how many are set. int16, to
+  // keep the update's memory traffic low: sides up to kMaxAnchorCoordinate.
   int16_t* anchors = nullptr;
   // The view masks of those anchors when they were found (S''_ij needs the
   // anchors' visibility; a snapshot keeps the red-black updates race-free).
@@ -203,7 +204,18 @@ struct PassContext {
   KernelParams params;
 };
 
-DVP_HD int PixelIndex(const PassContext& ctx, int x, int y) { return y * ctx.ref.width + x; }
+DVP_HD PixelOffset PixelIndex(const PassContext& ctx, int x, int y) {
+  return RowMajorOffset(x, y, ctx.ref.width);
+}
+
+// Where pixel idx's anchors start in PixelState::anchors ((x, y) pairs) and
+// in PixelState::anchor_masks.
+DVP_HD PixelOffset AnchorCoordinatesOffset(PixelOffset idx) { return 2 * kNumAnchors * idx; }
+DVP_HD PixelOffset AnchorMasksOffset(PixelOffset idx) { return kNumAnchors * idx; }
+
+// Anchor positions are int16 (PixelState::anchors): a reference image's
+// sides must not pass this.
+constexpr int kMaxAnchorCoordinate = 32767;
 
 // Whether a pixel takes the deformable cost: unreliable, with enough
 // anchors. The kernel decides by it and the progress line counts by it.
@@ -235,6 +247,7 @@ DVP_HD Rng PixelRng(const PassContext& ctx, int x, int y, RngStream stream) {
   const uint32_t s = (static_cast<uint32_t>(ctx.params.pass_index) * 64u +
                       static_cast<uint32_t>(ctx.params.iteration) * 4u +
                       static_cast<uint32_t>(stream)) * 2u + static_cast<uint32_t>(ctx.params.color);
+  // The low 32 bits, as before offsets were 64-bit: the same draws.
   return Rng::ForPixel(ctx.params.seed, static_cast<uint32_t>(PixelIndex(ctx, x, y)), s);
 }
 

@@ -190,13 +190,25 @@ DVP_HD bool ApplyHomography(const Homography& H, float u, float v, float* su, fl
 }
 
 // A single-channel float image in row-major order.
+// Offsets into per-pixel arrays are 64-bit: y * width + x in int, times the
+// values a pixel holds, passes 2^31 on large images (the anchors' 16 values
+// a pixel at 134 megapixels, their bytes at 67), and the wrapped offset
+// would read another pixel's data without a word. Coordinates stay int.
+using PixelOffset = int64_t;
+
+DVP_HD PixelOffset RowMajorOffset(int x, int y, int width) {
+  return static_cast<PixelOffset>(y) * width + x;
+}
+
 struct ImageView {
   const float* data = nullptr;
   int width = 0;
   int height = 0;
 };
 
-DVP_HD float At(const ImageView& img, int x, int y) { return img.data[y * img.width + x]; }
+DVP_HD float At(const ImageView& img, int x, int y) {
+  return img.data[RowMajorOffset(x, y, img.width)];
+}
 
 // Bilinear sample at pixel-centre coordinates (integer = centre of a pixel).
 // Samples outside the image are rejected (never wrapped or clamped): a patch

@@ -46,7 +46,7 @@ DVP_HD void DropAnchorsOutsideSources(const PassContext& ctx, int x, int y, cons
 DVP_HD void GatherPatchSet(const PassContext& ctx, int x, int y, const Plane& current,
                            PatchSet* ps) {
   const KernelParams& p = ctx.params;
-  const int idx = PixelIndex(ctx, x, y);
+  const PixelOffset idx = PixelIndex(ctx, x, y);
   const int num_anchors = p.use_anchors ? ctx.state.num_anchors[idx] : 0;
   ps->sampling = ReferenceSampling(ctx, x, y);
   ps->deformable = IsDeformable(p, ctx.state.reliable[idx], num_anchors);
@@ -58,7 +58,7 @@ DVP_HD void GatherPatchSet(const PassContext& ctx, int x, int y, const Plane& cu
   }
   GatherRefPatch(ps->sampling, x, y, p.patch_radius, p.centre_patch_step, &ps->centre,
                  LabelAt(ctx, x, y));
-  const int16_t* anchors = ctx.state.anchors + 2 * kNumAnchors * idx;
+  const int16_t* anchors = ctx.state.anchors + AnchorCoordinatesOffset(idx);
   ps->num_anchors = 0;
   for (int a = 0; a < num_anchors; ++a) {
     RefPatch& patch = ps->anchors[ps->num_anchors];
@@ -66,7 +66,7 @@ DVP_HD void GatherPatchSet(const PassContext& ctx, int x, int y, const Plane& cu
                    p.anchor_patch_step, &patch);
     if (patch.valid) {
       ps->anchor_masks[ps->num_anchors] =
-          p.visibility_aware_anchors ? ctx.state.anchor_masks[kNumAnchors * idx + a] : ~0u;
+          p.visibility_aware_anchors ? ctx.state.anchor_masks[AnchorMasksOffset(idx) + a] : ~0u;
       ++ps->num_anchors;
     }
   }
@@ -192,7 +192,7 @@ DVP_HD int PropagationCandidates(const PassContext& ctx, int x, int y, Plane* ou
       RegionOffset(r, k, &dx, &dy);
       const int nx = x + dx, ny = y + dy;
       if (!InImage(ctx, nx, ny)) continue;
-      const int n = PixelIndex(ctx, nx, ny);
+      const PixelOffset n = PixelIndex(ctx, nx, ny);
       if (!(ctx.state.costs[n] < best_cost)) continue;
       Plane plane = ctx.state.planes[n];
       const float d = DepthOnPlane(ctx.K, plane, static_cast<float>(nx), static_cast<float>(ny), u, v);
@@ -225,7 +225,7 @@ DVP_HD bool RestoresView(const PassContext& ctx, int x, int y, float depth, int 
 // Initial cost of the current (random or given) plane: mean over the best
 // half of the views, since no view selection exists yet.
 DVP_HD void InitPixel(const PassContext& ctx, int x, int y, bool random_init) {
-  const int idx = PixelIndex(ctx, x, y);
+  const PixelOffset idx = PixelIndex(ctx, x, y);
   const KernelParams& p = ctx.params;
   const float u = static_cast<float>(x), v = static_cast<float>(y);
   const Vec3 ray = PixelRay(ctx.K, u, v);
@@ -265,7 +265,7 @@ DVP_HD void InitPixel(const PassContext& ctx, int x, int y, bool random_init) {
 // as many anchors support it as make a pixel deformable, else its area's
 // monocular plane, else an anchor plane of fewer anchors. Few anchors often
 // lie along one border of the area, where the plane through them tilts.
-DVP_HD Plane PriorPlane(const PassContext& ctx, int idx) {
+DVP_HD Plane PriorPlane(const PassContext& ctx, PixelOffset idx) {
   Plane none;
   none.depth = -1.0f;
   const KernelParams& p = ctx.params;
@@ -293,7 +293,7 @@ DVP_HD float PriorPenalty(const KernelParams& p, const Plane& prior, const Plane
 // candidates [*first, *last), the anchor plane and the area's prior plane.
 DVP_HD int GatherHypotheses(const PassContext& ctx, int x, int y, const Plane& prior, Plane* hyps,
                             int* first, int* last) {
-  const int idx = PixelIndex(ctx, x, y);
+  const PixelOffset idx = PixelIndex(ctx, x, y);
   const KernelParams& p = ctx.params;
   int num_hyps = 0;
   hyps[num_hyps++] = ctx.state.planes[idx];
@@ -370,7 +370,7 @@ DVP_HD void RefineBest(const PassContext& ctx, const PatchSet& ps, int x, int y,
 
 // Propagation, view selection and refinement of one pixel.
 DVP_HD void UpdatePixel(const PassContext& ctx, int x, int y) {
-  const int idx = PixelIndex(ctx, x, y);
+  const PixelOffset idx = PixelIndex(ctx, x, y);
   const KernelParams& p = ctx.params;
   const float u = static_cast<float>(x), v = static_cast<float>(y);
   Rng rng = PixelRng(ctx, x, y, RngStream::kUpdate);
@@ -423,7 +423,7 @@ DVP_HD void UpdatePixel(const PassContext& ctx, int x, int y) {
 // Final filter: the depth of pixel (x, y) to write, 0 where it is rejected
 // (cost too high, or in geometric passes, too few consistent source views).
 DVP_HD float FilteredDepth(const PassContext& ctx, int x, int y) {
-  const int idx = PixelIndex(ctx, x, y);
+  const PixelOffset idx = PixelIndex(ctx, x, y);
   const KernelParams& p = ctx.params;
   const Plane plane = ctx.state.planes[idx];
   if (!(plane.depth > 0) || ctx.state.costs[idx] > p.filter_max_cost) return 0.0f;

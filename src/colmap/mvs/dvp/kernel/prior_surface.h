@@ -42,10 +42,10 @@ DVP_HD float GentlerSlope(float backward, float forward) {
 DVP_HD float PriorSlope(const PriorSurface& s, int height, int x, int y, int dx, int dy) {
   const int x0 = x - dx, y0 = y - dy, x1 = x + dx, y1 = y + dy;
   if (x0 < 0 || y0 < 0 || x1 >= s.width || y1 >= height) return 0.0f;
-  const float w0 = s.w[y0 * s.width + x0];
-  const float w1 = s.w[y1 * s.width + x1];
+  const float w0 = s.w[RowMajorOffset(x0, y0, s.width)];
+  const float w1 = s.w[RowMajorOffset(x1, y1, s.width)];
   if (!(w0 > 0 && w1 > 0)) return 0.0f;
-  const float w = s.w[y * s.width + x];
+  const float w = s.w[RowMajorOffset(x, y, s.width)];
   return GentlerSlope(w - w0, w1 - w);
 }
 
@@ -57,7 +57,7 @@ DVP_HD void SetSurfaceCentre(PriorSurface* s, int height, int x, int y, float ma
   s->y = y;
   s->w0 = 0;
   if (s->w == nullptr || x < 0 || y < 0 || x >= s->width || y >= height) return;
-  const float w = s->w[y * s->width + x];
+  const float w = s->w[RowMajorOffset(x, y, s->width)];
   if (!(w > 0)) return;
   s->w0 = w;
   s->gx = PriorSlope(*s, height, x, y, 1, 0);
@@ -73,7 +73,7 @@ DVP_HD void SetSurfaceCentre(PriorSurface* s, int height, int x, int y, float ma
 // prior depth is not judged.
 DVP_HD bool OffPriorSurface(const PriorSurface& s, int px, int py) {
   if (!(s.w0 > 0)) return false;
-  const float w = s.w[py * s.width + px];
+  const float w = s.w[RowMajorOffset(px, py, s.width)];
   const float expected = s.w0 + s.gx * (px - s.x) + s.gy * (py - s.y);
   return w > 0 && fabsf(w - expected) > s.tolerance * s.w0;
 }

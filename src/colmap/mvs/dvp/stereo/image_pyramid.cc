@@ -17,9 +17,11 @@ HostImage Downsample2x(const HostImage& image) {
     const int y0 = std::min(2 * y, image.height - 1), y1 = std::min(2 * y + 1, image.height - 1);
     for (int x = 0; x < out.width; ++x) {
       const int x0 = std::min(2 * x, image.width - 1), x1 = std::min(2 * x + 1, image.width - 1);
-      out.data[y * out.width + x] =
-          0.25f * (image.data[y0 * image.width + x0] + image.data[y0 * image.width + x1] +
-                   image.data[y1 * image.width + x0] + image.data[y1 * image.width + x1]);
+      out.data[RowMajorOffset(x, y, out.width)] =
+          0.25f * (image.data[RowMajorOffset(x0, y0, image.width)] +
+                   image.data[RowMajorOffset(x1, y0, image.width)] +
+                   image.data[RowMajorOffset(x0, y1, image.width)] +
+                   image.data[RowMajorOffset(x1, y1, image.width)]);
     }
   }
   return out;
@@ -36,7 +38,7 @@ HostImage ResampleNearest(const HostImage& image, int width, int height) {
     const int iy = std::min(image.height - 1, static_cast<int>((y + 0.5) * sy));
     for (int x = 0; x < width; ++x) {
       const int ix = std::min(image.width - 1, static_cast<int>((x + 0.5) * sx));
-      out.data[y * width + x] = image.data[iy * image.width + ix];
+      out.data[RowMajorOffset(x, y, width)] = image.data[RowMajorOffset(ix, iy, image.width)];
     }
   }
   return out;
@@ -64,7 +66,7 @@ std::vector<Plane> UpsamplePlanes(const std::vector<Plane>& coarse, const Intrin
     const int cy = std::min(coarse_height - 1, static_cast<int>((y + 0.5) * sy));
     for (int x = 0; x < fine_width; ++x) {
       const int cx = std::min(coarse_width - 1, static_cast<int>((x + 0.5) * sx));
-      const Plane& c = coarse[cy * coarse_width + cx];
+      const Plane& c = coarse[RowMajorOffset(cx, cy, coarse_width)];
       Plane p = c;
       if (c.depth > 0) {
         const Vec3 X = c.depth * PixelRay(K_coarse, static_cast<float>(cx), static_cast<float>(cy));
@@ -74,7 +76,7 @@ std::vector<Plane> UpsamplePlanes(const std::vector<Plane>& coarse, const Intrin
         // Keep the coarse depth where the plane is grazing or flips sign.
         if (d > 0 && d < 2.0f * c.depth && d > 0.5f * c.depth) p.depth = d;
       }
-      fine[y * fine_width + x] = p;
+      fine[RowMajorOffset(x, y, fine_width)] = p;
     }
   }
   return fine;

@@ -165,8 +165,25 @@ void DvpPatchMatchController::ReadProblems() {
   if (problems_.empty()) {
     throw std::runtime_error(workspace_->ConfigPath() + " defines no usable problems.");
   }
+  for (const StereoProblem& p : problems_) CheckReferenceSize(p.ref_image_idx);
   selected_.assign(problems_.size(), true);
   order_ = CacheFriendlyOrder(problems_);
+}
+
+// The kernel keeps anchor positions in int16 (kernel/pass_context.h); a
+// wider reference would wrap them into other pixels. Before any work, from
+// the model's working sizes.
+void DvpPatchMatchController::CheckReferenceSize(int image_idx) const {
+  const Image& image = workspace_->GetModel().GetImage(image_idx);
+  if (std::max(image.GetWidth(), image.GetHeight()) <= static_cast<size_t>(kMaxAnchorCoordinate)) {
+    return;
+  }
+  throw std::runtime_error(StringPrintf(
+      "Image %s is %dx%d at its working size, but a reference image's sides may be at most %d "
+      "pixels (the kernel keeps anchor positions in 16 bits). Pass "
+      "--DvpPatchMatchStereo.max_image_size %d (or less).",
+      workspace_->ImageName(image_idx).c_str(), static_cast<int>(image.GetWidth()),
+      static_cast<int>(image.GetHeight()), kMaxAnchorCoordinate, kMaxAnchorCoordinate));
 }
 
 // A final map that exists but fails the check is named and recomputed.

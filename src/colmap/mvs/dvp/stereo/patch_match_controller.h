@@ -76,6 +76,7 @@ class DvpPatchMatchController {
 
   void ReadWorkspace();
   void ReadProblems();
+  void CheckReferenceSize(int image_idx) const;
   void FindFinishedProblems();
   void CreateWorkers();
   void FindInvolvedImages();

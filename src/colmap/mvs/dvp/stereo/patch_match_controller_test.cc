@@ -616,6 +616,16 @@ TEST_F(DvpPatchMatchTest, ImageNamesThatLeaveTheWorkspaceAreRefused) {
       << error;
 }
 
+TEST_F(DvpPatchMatchTest, AReferenceWiderThanTheAnchorsAllowIsNamed) {
+  rec_.Camera(1).width = 40000;
+  rec_.Camera(1).height = 30000;
+  WriteSparseModel(2.0);
+  const std::string error = RunAndCatch();
+  EXPECT_NE(error.find("Image view0.png is 40000x30000 at its working size"), std::string::npos)
+      << error;
+  EXPECT_NE(error.find("--DvpPatchMatchStereo.max_image_size 32767"), std::string::npos) << error;
+}
+
 INSTANTIATE_TEST_SUITE_P(GpuIndex, DvpMultiWorkerTest, ::testing::Values("0,0", "0,1"),
                          [](const auto& info) { return std::string(info.param[2] == '0' ? "TwoWorkersOneGpu" : "TwoGpus"); });
 
