@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,24 @@ struct PassResult {
   size_t device_bytes = 0;
 };
 
+// What went wrong on a device, as the CUDA backend sorts its errors: the
+// controller names the image and the fix by it. The CPU backend has none.
+enum class DeviceFault {
+  kOutOfMemory,  // an allocation failed: the problem is too large for the card
+  kKernelFault,  // a kernel faulted (illegal address, ...): the context is lost
+  kDeviceLost,   // the card is gone (ECC error, reset, unavailable)
+};
+
+class DeviceError : public std::runtime_error {
+ public:
+  DeviceError(DeviceFault fault, const std::string& what)
+      : std::runtime_error(what), fault_(fault) {}
+  DeviceFault fault() const { return fault_; }
+
+ private:
+  DeviceFault fault_;
+};
+
 class Backend {
  public:
   virtual ~Backend() = default;
@@ -63,6 +82,7 @@ class Backend {
   // One line for the log: the device, and on a GPU the memory that does not
   // depend on the problem (what the kernels' stack frames reserve).
   virtual std::string Describe() const { return Name(); }
+  // Throws DeviceError for a fault of the device, std::exception otherwise.
   virtual PassResult RunPass(const PassProblem& problem) = 0;
 };
 

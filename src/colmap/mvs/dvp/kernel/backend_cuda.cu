@@ -16,18 +16,47 @@ namespace mvs {
 namespace dvp {
 namespace {
 
-// Thrown for cudaErrorMemoryAllocation so the controller can name the image
-// size and suggest max_image_size.
-class CudaOutOfMemory : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// The errors that say what became of the device, by what the controller
+// advises for them; other errors (an invalid argument: a bug) are plain.
+bool IsKernelFault(cudaError_t err) {
+  switch (err) {
+    case cudaErrorIllegalAddress:
+    case cudaErrorMisalignedAddress:
+    case cudaErrorIllegalInstruction:
+    case cudaErrorInvalidPc:
+    case cudaErrorHardwareStackError:
+    case cudaErrorAssert:
+    case cudaErrorLaunchFailure:
+    case cudaErrorLaunchTimeout:
+      return true;
+    default:
+      return false;
+  }
+}
+
+bool IsDeviceLost(cudaError_t err) {
+  switch (err) {
+    case cudaErrorECCUncorrectable:
+    case cudaErrorDevicesUnavailable:
+    case cudaErrorNoDevice:
+    case cudaErrorDeviceUninitialized:
+    case cudaErrorContextIsDestroyed:
+    case cudaErrorSystemNotReady:
+    case cudaErrorUnknown:
+      return true;
+    default:
+      return false;
+  }
+}
 
 void Check(cudaError_t err, const char* what) {
   if (err == cudaSuccess) return;
   std::ostringstream msg;
-  msg << "CUDA error in " << what << ": " << cudaGetErrorString(err);
-  if (err == cudaErrorMemoryAllocation) throw CudaOutOfMemory(msg.str());
+  msg << "CUDA error in " << what << ": " << cudaGetErrorString(err) << " ("
+      << cudaGetErrorName(err) << ")";
+  if (err == cudaErrorMemoryAllocation) throw DeviceError(DeviceFault::kOutOfMemory, msg.str());
+  if (IsKernelFault(err)) throw DeviceError(DeviceFault::kKernelFault, msg.str());
+  if (IsDeviceLost(err)) throw DeviceError(DeviceFault::kDeviceLost, msg.str());
   throw std::runtime_error(msg.str());
 }
 
@@ -290,19 +319,10 @@ class CudaBackend : public Backend {
   std::string Describe() const override;
   PassResult RunPass(const PassProblem& problem) override {
     Check(cudaSetDevice(gpu_index_), "cudaSetDevice");
-    try {
-      CudaExecutor exec(problem);
-      RunPassSchedule(&exec, problem.params, problem.random_init);
-      return exec.TakeResult();
-    } catch (const CudaOutOfMemory& e) {
-      std::ostringstream msg;
-      msg << "GPU " << gpu_index_ << " ran out of memory for a " << problem.ref_image->width
-          << "x" << problem.ref_image->height << " image with " << problem.sources.size()
-          << " source images (" << e.what()
-          << "). Lower --DvpPatchMatchStereo.max_image_size or the number of source "
-             "images in stereo/patch-match.cfg.";
-      throw std::runtime_error(msg.str());
-    }
+    // A DeviceError goes to the controller, which names the image and the fix.
+    CudaExecutor exec(problem);
+    RunPassSchedule(&exec, problem.params, problem.random_init);
+    return exec.TakeResult();
   }
 
  private:

@@ -69,6 +69,29 @@ HostImage InverseDepth(HostImage depth) {
   return depth;
 }
 
+// What to do about a fault of the device, by its kind. Every fault ends the
+// run as a kill would: the pass states kept so far let a rerun resume.
+std::string DeviceFaultAdvice(DeviceFault fault, int width, int height, size_t num_sources) {
+  switch (fault) {
+    case DeviceFault::kOutOfMemory:
+      return StringPrintf(
+          "The GPU's memory does not hold this problem: lower "
+          "--DvpPatchMatchStereo.max_image_size (the image is %dx%d at this scale), list fewer "
+          "source images for it in stereo/patch-match.cfg (it has %zu), or choose a GPU with "
+          "more memory (--DvpPatchMatchStereo.gpu_index); then rerun, which resumes.",
+          width, height, num_sources);
+    case DeviceFault::kKernelFault:
+      return "A kernel faulted on the GPU (a bug, or a failing card) and the GPU's context is "
+             "lost for this process: rerun, which resumes; if it recurs on this image, try "
+             "another GPU (--DvpPatchMatchStereo.gpu_index) and report it with this message.";
+    case DeviceFault::kDeviceLost:
+      return "The GPU is lost (an ECC error, a reset, or it became unavailable): rerun, which "
+             "resumes, with --DvpPatchMatchStereo.gpu_index naming another GPU if this one "
+             "stays unusable.";
+  }
+  return "";
+}
+
 }  // namespace
 
 MapType DvpPatchMatchController::MapTypeOf(const Pass& pass) {
@@ -559,7 +582,7 @@ void DvpPatchMatchController::ProcessProblem(size_t worker, size_t problem_idx,
   }
   const std::vector<Plane> init = InitialPlanes(problem_idx, pass, ref, &pp.random_init);
   pp.init_planes = &init;
-  const PassResult result = backends_[worker]->RunPass(pp);
+  const PassResult result = RunOnDevice(worker, problem_idx, pass, pp);
   if (pass.write_maps) {
     workspace_->WriteMaps(problem.ref_image_idx, MapTypeOf(pass), rs.gray.width, rs.gray.height,
                           result.filtered_depth, result.planes);
@@ -567,6 +590,24 @@ void DvpPatchMatchController::ProcessProblem(size_t worker, size_t problem_idx,
   // After the maps: a saved state says that the problem finished the pass.
   checkpoints_->Save(ref.name, pass.index, rs.gray.width, rs.gray.height, result.planes);
   LogPass(worker, problem_idx, pass, pp.params, result, SecondsSince(start));
+}
+
+// A fault of the device ends the run, named by the problem, its size and
+// what to do (DeviceFaultAdvice).
+PassResult DvpPatchMatchController::RunOnDevice(size_t worker, size_t problem_idx,
+                                                const Pass& pass, const PassProblem& pp) const {
+  try {
+    return backends_[worker]->RunPass(pp);
+  } catch (const DeviceError& e) {
+    const StereoProblem& problem = problems_[problem_idx];
+    const HostImage& gray = *pp.ref_image;
+    throw std::runtime_error(StringPrintf(
+        "[scale %d/%d, %s] %s (%dx%d, %zu sources) failed on %s: %s. %s", num_scales_ - pass.scale,
+        num_scales_, pass.name, workspace_->ImageName(problem.ref_image_idx).c_str(), gray.width,
+        gray.height, problem.src_image_idxs.size(), backends_[worker]->Name().c_str(), e.what(),
+        DeviceFaultAdvice(e.fault(), gray.width, gray.height, problem.src_image_idxs.size())
+            .c_str()));
+  }
 }
 
 // The options' parameters with this problem's depth range and this

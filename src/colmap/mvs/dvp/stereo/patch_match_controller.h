@@ -101,6 +101,8 @@ class DvpPatchMatchController {
   bool ResumeProblem(size_t problem_idx, const Pass& pass);
   void VerifyOutputs() const;
   void ProcessProblem(size_t worker, size_t problem_idx, const Pass& pass);
+  PassResult RunOnDevice(size_t worker, size_t problem_idx, const Pass& pass,
+                         const PassProblem& pp) const;
   // The pass's parameters for this problem: its depth range (the sparse
   // points', widened to the reference's coarse depth) and anchor radius.
   KernelParams ProblemParams(const StereoProblem& problem, const Pass& pass,

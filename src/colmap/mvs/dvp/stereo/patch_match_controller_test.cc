@@ -626,6 +626,63 @@ TEST_F(DvpPatchMatchTest, AReferenceWiderThanTheAnchorsAllowIsNamed) {
   EXPECT_NE(error.find("--DvpPatchMatchStereo.max_image_size 32767"), std::string::npos) << error;
 }
 
+// A CPU backend that fails as a GPU would: `fault` on the second problem of
+// pass `fail_pass`, after the first one finished it.
+class FaultyBackend : public Backend {
+ public:
+  FaultyBackend(DeviceFault fault, int fail_pass)
+      : fault_(fault), fail_pass_(fail_pass), cpu_(CreateCpuBackend(1)) {}
+  std::string Name() const override { return "injected:0"; }
+  PassResult RunPass(const PassProblem& problem) override {
+    if (problem.params.pass_index == fail_pass_ && ++num_calls_ == 2) {
+      throw DeviceError(fault_, "CUDA error in update: injected");
+    }
+    return cpu_->RunPass(problem);
+  }
+
+ private:
+  DeviceFault fault_;
+  int fail_pass_;
+  int num_calls_ = 0;
+  std::unique_ptr<Backend> cpu_;
+};
+
+// Out of memory, a kernel fault and a lost device, each in the geometric
+// pass: the run ends naming the image, its size and the fix for that
+// fault, and a rerun resumes to the maps of an uninterrupted run.
+TEST_F(DvpPatchMatchTest, DeviceFaultsNameTheImageAndTheFixAndARerunResumes) {
+  ASSERT_EQ(RunAndCatch(), "");
+  const std::vector<std::string> uninterrupted = ReadAllMaps();
+  const std::pair<DeviceFault, std::string> faults[] = {
+      {DeviceFault::kOutOfMemory, "lower --DvpPatchMatchStereo.max_image_size (the image is "
+                                  "96x72 at this scale), list fewer source images"},
+      {DeviceFault::kKernelFault, "A kernel faulted on the GPU"},
+      {DeviceFault::kDeviceLost, "The GPU is lost"}};
+  for (const auto& [fault, advice] : faults) {
+    for (const char* dir : {"depth_maps", "normal_maps", "dvp_resume"}) {
+      fs::remove_all(root_ / "stereo" / dir);
+    }
+    std::string error;
+    try {
+      RunDvpPatchMatch(options_, root_.string(), "COLMAP", "", [fault = fault] {
+        std::vector<std::unique_ptr<Backend>> workers;
+        workers.push_back(std::make_unique<FaultyBackend>(fault, /*fail_pass=*/1));
+        return workers;
+      });
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    EXPECT_NE(error.find(".png (96x72, 2 sources) failed on injected:0: CUDA error in update: "
+                         "injected. "),
+              std::string::npos) << error;
+    EXPECT_NE(error.find(advice), std::string::npos) << error;
+    EXPECT_NE(error.find("gpu_index"), std::string::npos) << error;
+    const DvpRunSummary resumed = RunDvpPatchMatch(options_, root_.string());
+    EXPECT_EQ(resumed.resumed_from_pass, 1) << error;
+    EXPECT_TRUE(ReadAllMaps() == uninterrupted) << error;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(GpuIndex, DvpMultiWorkerTest, ::testing::Values("0,0", "0,1"),
                          [](const auto& info) { return std::string(info.param[2] == '0' ? "TwoWorkersOneGpu" : "TwoGpus"); });
 
