@@ -13,7 +13,8 @@ and, where the fault is recoverable, that the maps then equal those of an
 uninterrupted run byte for byte. A case that cannot run here (no tmpfs
 mount, no unprivileged user) prints `SKIP <case>: <reason>`.
 
-Usage: dvp_fault_catalogue_test.py <build_dir> <work_dir>
+Usage: dvp_fault_catalogue_test.py <build_dir> <work_dir> [case regex]
+(with a regex, only the cases whose names it matches run, e.g. 'negated|sigterm').
 """
 import fcntl
 import os
@@ -28,6 +29,8 @@ from pathlib import Path
 
 BUILD = Path(sys.argv[1]) if len(sys.argv) > 1 else Path("build")
 WORK = Path(sys.argv[2]) if len(sys.argv) > 2 else Path("/tmp/dvp_fault_catalogue")
+ONLY = re.compile(sys.argv[3]) if len(sys.argv) > 3 else None
+SOURCE = Path(__file__).resolve().parent.parent
 COLMAP = BUILD / "bin" / "colmap"
 W, H = 64, 48
 VIEWS = [f"view_{i:03d}.png" for i in range(4)]
@@ -176,6 +179,25 @@ def write_npy_zeros(path, w, h):
     header += " " * (63 - len(header)) + "\n"
     path.write_bytes(b"\x93NUMPY\x01\x00" + len(header).to_bytes(2, "little") +
                      header.encode() + b"\x00" * (4 * w * h))
+
+
+def write_npy(path, w, h, value_at):
+    """A float32 .npy of shape (h, w) holding value_at(x, y)."""
+    import struct
+    header = "{'descr': '<f4', 'fortran_order': False, 'shape': (%d, %d), }" % (h, w)
+    header += " " * (63 - len(header)) + "\n"
+    data = b"".join(struct.pack("<f", value_at(x, y)) for y in range(h) for x in range(w))
+    path.write_bytes(b"\x93NUMPY\x01\x00" + len(header).to_bytes(2, "little") +
+                     header.encode() + data)
+
+
+def negate_mat(path):
+    """Flips the sign of every value of a COLMAP Mat file, in place."""
+    import array
+    data = path.read_bytes()
+    m = re.match(rb"(\d+)&(\d+)&(\d+)&", data)
+    values = array.array("f", data[m.end():])
+    path.write_bytes(data[:m.end()] + array.array("f", (-v for v in values)).tobytes())
 
 
 def tmpfs(path, size):
@@ -360,6 +382,12 @@ def pm_resume_wrong_size_depth_map():
 @case
 def pm_resume_nan_depth_map():
     damaged_final_map("pm_nan_depth", lambda p: write_mat(p, W, H, 1, float("nan")))
+
+
+@case
+def pm_resume_negated_depth_map():
+    # Finite, of the right size, and wrong: no run writes a negative depth.
+    damaged_final_map("pm_negated_depth", negate_mat)
 
 
 @case
@@ -628,6 +656,221 @@ def ex_all_zero_monocular_map():
     assert_clean(ws)
 
 
+@case
+def ex_all_negative_monocular_map():
+    # Depth Anything's relative inverse depth is >= 0: an all-negative map is
+    # a negated one, which a positive-scale fit would turn inside out.
+    ws = fresh("ex_negative_mono", "bare")
+    path = ws / "mono_depth" / f"{Path(VIEWS[0]).stem}.npy"
+    write_npy(path, W, H, lambda x, y: -(0.5 + 0.01 * x + 0.002 * y))
+    rc, out = ex(ws)
+    expect_rc(rc, False, out)
+    expect_names(out, f"Depth map {path} holds no positive value ({W * H} of {W * H} pixels "
+                 "negative", "it is negated", "--DvpPriors.mono_depth_type depth")
+    expect(not (ws / "stereo" / "dvp_priors" / f"{VIEWS[0]}.labels.bin").exists(),
+           "a prior was written from the negated map", out)
+    assert_clean(ws)
+
+
+@case
+def pm_prior_path_that_does_not_exist():
+    ws = fresh("pm_prior_path")
+    missing = ws / "no_such_priors"
+    rc, out = pm(ws, "--DvpPatchMatchStereo.prior_path", missing)
+    expect_rc(rc, False, out)
+    expect_names(out, f"--DvpPatchMatchStereo.prior_path {missing} does not exist",
+                 "Fix the path, or leave it empty")
+    expect(not maps(ws), "maps written without the prior that was asked for", out)
+    assert_clean(ws)
+
+
+def text_model_beside_binary(ws, drop_last_image):
+    """Writes sparse/*.txt beside sparse/*.bin; with drop_last_image, the
+    text model lacks the binary's last image (a stale or edited copy)."""
+    sparse = ws / "sparse"
+    rc, out = run(["model_converter", "--input_path", sparse, "--output_path", sparse,
+                   "--output_type", "TXT"])
+    expect(rc == 0, "model_converter failed", out)
+    if drop_last_image:
+        lines = (sparse / "images.txt").read_text().splitlines(keepends=True)
+        header = [l for l in lines if l.startswith("#")]
+        body = [l for l in lines if not l.startswith("#")]
+        n = len(body) // 2
+        header = [re.sub(r"# Number of images: \d+", f"# Number of images: {n - 1}", l)
+                  for l in header]
+        (sparse / "images.txt").write_text("".join(header + body[:2 * (n - 1)]))
+
+
+def disagreeing_models(name, command):
+    ws = fresh(name, "bare" if command is ex else "base")
+    text_model_beside_binary(ws, drop_last_image=True)
+    rc, out = command(ws)
+    expect_rc(rc, False, out)
+    sparse = ws / "sparse"
+    expect_names(out, f"{sparse / 'images.bin'} holds {len(VIEWS)} images but "
+                 f"{sparse / 'images.txt'} says {len(VIEWS) - 1}", "two models that disagree")
+    assert_clean(ws)
+
+
+@case
+def pm_binary_and_text_models_that_disagree():
+    disagreeing_models("pm_two_models", pm)
+
+
+@case
+def ex_binary_and_text_models_that_disagree():
+    disagreeing_models("ex_two_models", ex)
+
+
+@case
+def pm_binary_and_text_copies_of_one_model():
+    ws = fresh("pm_model_copies", "done")
+    text_model_beside_binary(ws, drop_last_image=False)
+    rc, out = pm(ws)
+    expect_rc(rc, True, out)
+    sparse = ws / "sparse"
+    expect_names(out, "holds a binary and a text model",
+                 f"{sparse / 'images.bin'} beside {sparse / 'images.txt'}", "reading the binary one")
+
+
+# Image names that would read or write outside the workspace.
+
+def rename_in_text_model(ws, old, new):
+    to_text_model(ws)
+    images = ws / "sparse" / "images.txt"
+    images.write_text(images.read_text().replace(f" {old}\n", f" {new}\n"))
+
+
+@case
+def pm_dotdot_image_name_in_the_sparse_model():
+    ws = fresh("pm_dotdot_model")
+    rename_in_text_model(ws, VIEWS[1], f"../{VIEWS[1]}")
+    rc, out = pm(ws)
+    expect_rc(rc, False, out)
+    expect_names(out, f"{ws / 'sparse' / 'images.txt'}: image name '../{VIEWS[1]}' has a '..' "
+                 "component", "would write outside the workspace")
+    expect(not maps(ws), "maps written", out)
+    assert_clean(ws)
+
+
+@case
+def ex_absolute_image_name_in_the_sparse_model():
+    ws = fresh("ex_absolute_model", "bare")
+    absolute = str(ws / "images" / VIEWS[2])
+    rename_in_text_model(ws, VIEWS[2], absolute)
+    rc, out = ex(ws)
+    expect_rc(rc, False, out)
+    expect_names(out, f"{ws / 'sparse' / 'images.txt'}: image name '{absolute}' is absolute")
+    expect(not (ws / "stereo" / "dvp_priors").exists() or
+           not any((ws / "stereo" / "dvp_priors").iterdir()), "priors written", out)
+    assert_clean(ws)
+
+
+@case
+def pm_dotdot_and_absolute_names_in_patch_match_cfg():
+    for cfg, needle in ((f"../images/{VIEWS[0]}\n__auto__, 3\n",
+                         f"patch-match.cfg:1: image name '../images/{VIEWS[0]}' has a '..' "
+                         "component"),
+                        (f"{VIEWS[0]}\n{VIEWS[1]}, /{VIEWS[2]}\n",
+                         f"patch-match.cfg:2: image name '/{VIEWS[2]}' is absolute")):
+        ws = fresh("pm_dotdot_cfg")
+        (ws / "stereo" / "patch-match.cfg").write_text(cfg)
+        rc, out = pm(ws)
+        expect_rc(rc, False, out)
+        expect_names(out, needle)
+        expect(not maps(ws), "maps written", out)
+        assert_clean(ws)
+
+
+@case
+def slurm_driver_refuses_dotdot_names_before_submitting():
+    ws = fresh("slurm_dotdot")
+    (ws / "stereo" / "patch-match.cfg").write_text(f"{VIEWS[0]}\n../{VIEWS[1]}, {VIEWS[2]}\n")
+    p = subprocess.run([sys.executable, str(SOURCE / "tools" / "dvp_slurm.py"), "--workspace",
+                        str(ws), "--colmap", str(COLMAP), "--dry-run", "--shards", "2",
+                        "--", "--DvpPatchMatchStereo.backend", "cpu"],
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=120)
+    expect_rc(p.returncode, False, p.stdout)
+    expect_names(p.stdout, f"dvp_slurm: {ws / 'stereo' / 'patch-match.cfg'}:2: image name "
+                 f"'../{VIEWS[1]}' has a '..' component")
+    expect(not (ws / "stereo" / "dvp_slurm").exists(), "the driver wrote its scripts", p.stdout)
+
+
+# Interrupted by a signal: one line, the shell's status, and a rerun resumes.
+
+def interrupt_when(command, ws, extra, condition, sig):
+    """Starts command, sends sig once condition(ws) holds; (rc, output)."""
+    p = subprocess.Popen([str(COLMAP), command, "--workspace_path", str(ws)] + list(extra),
+                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    while p.poll() is None and not condition(ws):
+        time.sleep(0.001)
+    p.send_signal(sig)
+    out = p.communicate()[0]
+    if p.returncode == 0:
+        raise MissedKillPoint()
+    return p.returncode, out
+
+
+def expect_quiet_interruption(rc, out, command, sig):
+    name = signal.Signals(sig).name
+    expect(rc == 128 + sig, f"exit code {rc}, expected {128 + sig} (128 + {name})", out)
+    expect_names(out, f"{command} interrupted ({name}); rerun the same command to resume.")
+    for crash in ("*** ", "stack trace", "@ 0x"):
+        expect(crash not in out, f"the output reads like a crash ({crash!r})", out)
+
+
+def interrupted_in_fresh(name, src, command, extra, condition, sig):
+    """A fresh workspace with command interrupted by sig; starts over when
+    the run ends before the signal. Returns (ws, rc, output)."""
+    for attempt in range(KILL_ATTEMPTS):
+        ws = fresh(name, src)
+        try:
+            return (ws,) + interrupt_when(command, ws, extra, condition, sig)
+        except MissedKillPoint:
+            pass
+    raise CaseFailure(f"the run finished before the signal, {KILL_ATTEMPTS} times")
+
+
+def pm_interrupted(name, sig):
+    ws, rc, out = interrupted_in_fresh(name, "base", "dvp_patch_match_stereo", PM,
+                                       has("dvp_resume/*.pass0.bin"), sig)
+    expect_quiet_interruption(rc, out, "dvp_patch_match_stereo", sig)
+    rc, out = pm(ws)
+    expect_rc(rc, True, out)
+    expect_names(out, "Resuming an interrupted run at pass")
+    expect_reference_maps(ws, REFERENCE, out)
+    assert_clean(ws)
+
+
+@case
+def pm_sigterm_ends_quietly_and_resumes():
+    pm_interrupted("pm_sigterm", signal.SIGTERM)
+
+
+@case
+def pm_sigint_ends_quietly_and_resumes():
+    pm_interrupted("pm_sigint", signal.SIGINT)
+
+
+@case
+def ex_sigterm_ends_quietly_and_resumes():
+    def locked(ws):
+        lock = ws / "stereo" / ".dvp_prior_extractor.lock"
+        return lock.exists() and lock.read_text().strip() != ""
+    ws, rc, out = interrupted_in_fresh("ex_sigterm", "bare", "dvp_prior_extractor", [], locked,
+                                       signal.SIGTERM)
+    expect_quiet_interruption(rc, out, "dvp_prior_extractor", signal.SIGTERM)
+    rc, out = ex(ws)
+    expect_rc(rc, True, out)
+    base = WORK / "base" / "stereo" / "dvp_priors"
+    for view in VIEWS:
+        for suffix in ("labels.bin", "depth.bin", "edges.png"):
+            f = f"{view}.{suffix}"
+            expect((ws / "stereo" / "dvp_priors" / f).read_bytes() == (base / f).read_bytes(),
+                   f"{f} differs from an uninterrupted run's", out)
+    assert_clean(ws)
+
+
 # Concurrency: one process at a time per workspace, the others refused.
 
 @case
@@ -724,6 +967,8 @@ def main():
     REFERENCE, REFERENCE_TWO_SCALES = prepare()
     for fn in CASES:
         name = fn.__name__
+        if ONLY is not None and not ONLY.search(name):
+            continue
         try:
             fn()
             results["passed"].append(name)
@@ -736,7 +981,8 @@ def main():
             print(f"FAIL {name}: {e}", flush=True)
     for line in KILLS:
         print(f"kill and resume: {line}")
-    print(f"fault catalogue: {len(CASES)} cases, {len(results['passed'])} passed, "
+    ran = sum(len(v) for v in results.values())
+    print(f"fault catalogue: {ran} cases, {len(results['passed'])} passed, "
           f"{len(results['skipped'])} skipped, {len(results['failed'])} failed "
           f"in {time.time() - start:.0f} s")
     return 1 if results["failed"] else 0

@@ -558,6 +558,131 @@ TEST_F(DvpPatchMatchTest, AnImageOfAnotherSizeThanItsCameraIsNamed) {
       << error;
 }
 
+// Finite and of the right size, yet no depth map: no run writes a negative
+// depth, so resume recomputes it (from the other two's final maps, as any
+// problem recomputed alone: not to the same bytes).
+TEST_F(DvpPatchMatchTest, ResumeRecomputesANegatedDepthMap) {
+  ASSERT_EQ(RunAndCatch(), "");
+  const std::vector<std::string> good = ReadAllMaps();
+  Mat<float> depth;
+  depth.Read(Map("depth_maps", "view1.png", "geometric"));
+  float* values = depth.GetPtr();
+  for (size_t i = 0; i < depth.GetData().size(); ++i) values[i] = -values[i];
+  depth.Write(Map("depth_maps", "view1.png", "geometric"));
+  EXPECT_EQ(RunDvpPatchMatch(options_, root_.string()).num_skipped, 2);
+  depth.Read(Map("depth_maps", "view1.png", "geometric"));
+  const std::vector<float>& redone = depth.GetData();
+  EXPECT_EQ(std::count_if(redone.begin(), redone.end(), [](float d) { return d < 0; }), 0);
+  EXPECT_GT(std::count_if(redone.begin(), redone.end(), [](float d) { return d > 0; }), 1500);
+  const std::vector<std::string> after = ReadAllMaps();
+  EXPECT_TRUE(after[3] == good[3] && after[5] == good[5]);  // view0's and view2's, untouched
+}
+
+TEST_F(DvpPatchMatchTest, ANegativePriorDepthIsNamed) {
+  for (int i = 0; i < 3; ++i) {
+    const std::string name = "view" + std::to_string(i) + ".png";
+    WriteLabels(name, kW, kH);
+    Mat<float> coarse(kW, kH, 1);
+    coarse.Fill(i == 2 ? -2.0f : 2.0f);
+    coarse.Write((root_ / "stereo" / "dvp_priors" / (name + ".depth.bin")).string());
+  }
+  const std::string error = RunAndCatch();
+  EXPECT_NE(error.find("view2.png.depth.bin holds 6912 negative depths"), std::string::npos)
+      << error;
+  EXPECT_NE(error.find("--DvpPriors.overwrite 1"), std::string::npos) << error;
+}
+
+// The default prior folder may be absent (a run before dvp_prior_extractor);
+// one the user names must exist.
+TEST_F(DvpPatchMatchTest, AGivenPriorPathThatDoesNotExistIsAnError) {
+  options_.prior_path = (root_ / "no_such_priors").string();
+  const std::string error = RunAndCatch();
+  EXPECT_NE(error.find("--DvpPatchMatchStereo.prior_path " + options_.prior_path +
+                       " does not exist"),
+            std::string::npos) << error;
+  EXPECT_FALSE(fs::exists(Map("depth_maps", "view0.png", "geometric")));
+}
+
+TEST_F(DvpPatchMatchTest, ImageNamesThatLeaveTheWorkspaceAreRefused) {
+  std::ofstream(root_ / "stereo" / "patch-match.cfg") << "view0.png\n__all__\n../view1.png\n__all__\n";
+  std::string error = RunAndCatch();
+  EXPECT_NE(error.find("patch-match.cfg:3: image name '../view1.png' has a '..' component"),
+            std::string::npos) << error;
+  std::ofstream(root_ / "stereo" / "patch-match.cfg", std::ios::trunc) << "view0.png\n__all__\n";
+  rec_.Image(2).SetName("/tmp/view1.png");
+  WriteSparseModel(2.0);
+  error = RunAndCatch();
+  EXPECT_NE(error.find("images.bin: image name '/tmp/view1.png' is absolute"), std::string::npos)
+      << error;
+}
+
+TEST_F(DvpPatchMatchTest, AReferenceWiderThanTheAnchorsAllowIsNamed) {
+  rec_.Camera(1).width = 40000;
+  rec_.Camera(1).height = 30000;
+  WriteSparseModel(2.0);
+  const std::string error = RunAndCatch();
+  EXPECT_NE(error.find("Image view0.png is 40000x30000 at its working size"), std::string::npos)
+      << error;
+  EXPECT_NE(error.find("--DvpPatchMatchStereo.max_image_size 32767"), std::string::npos) << error;
+}
+
+// A CPU backend that fails as a GPU would: `fault` on the second problem of
+// pass `fail_pass`, after the first one finished it.
+class FaultyBackend : public Backend {
+ public:
+  FaultyBackend(DeviceFault fault, int fail_pass)
+      : fault_(fault), fail_pass_(fail_pass), cpu_(CreateCpuBackend(1)) {}
+  std::string Name() const override { return "injected:0"; }
+  PassResult RunPass(const PassProblem& problem) override {
+    if (problem.params.pass_index == fail_pass_ && ++num_calls_ == 2) {
+      throw DeviceError(fault_, "CUDA error in update: injected");
+    }
+    return cpu_->RunPass(problem);
+  }
+
+ private:
+  DeviceFault fault_;
+  int fail_pass_;
+  int num_calls_ = 0;
+  std::unique_ptr<Backend> cpu_;
+};
+
+// Out of memory, a kernel fault and a lost device, each in the geometric
+// pass: the run ends naming the image, its size and the fix for that
+// fault, and a rerun resumes to the maps of an uninterrupted run.
+TEST_F(DvpPatchMatchTest, DeviceFaultsNameTheImageAndTheFixAndARerunResumes) {
+  ASSERT_EQ(RunAndCatch(), "");
+  const std::vector<std::string> uninterrupted = ReadAllMaps();
+  const std::pair<DeviceFault, std::string> faults[] = {
+      {DeviceFault::kOutOfMemory, "lower --DvpPatchMatchStereo.max_image_size (the image is "
+                                  "96x72 at this scale), list fewer source images"},
+      {DeviceFault::kKernelFault, "A kernel faulted on the GPU"},
+      {DeviceFault::kDeviceLost, "The GPU is lost"}};
+  for (const auto& [fault, advice] : faults) {
+    for (const char* dir : {"depth_maps", "normal_maps", "dvp_resume"}) {
+      fs::remove_all(root_ / "stereo" / dir);
+    }
+    std::string error;
+    try {
+      RunDvpPatchMatch(options_, root_.string(), "COLMAP", "", [fault = fault] {
+        std::vector<std::unique_ptr<Backend>> workers;
+        workers.push_back(std::make_unique<FaultyBackend>(fault, /*fail_pass=*/1));
+        return workers;
+      });
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    EXPECT_NE(error.find(".png (96x72, 2 sources) failed on injected:0: CUDA error in update: "
+                         "injected. "),
+              std::string::npos) << error;
+    EXPECT_NE(error.find(advice), std::string::npos) << error;
+    EXPECT_NE(error.find("gpu_index"), std::string::npos) << error;
+    const DvpRunSummary resumed = RunDvpPatchMatch(options_, root_.string());
+    EXPECT_EQ(resumed.resumed_from_pass, 1) << error;
+    EXPECT_TRUE(ReadAllMaps() == uninterrupted) << error;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(GpuIndex, DvpMultiWorkerTest, ::testing::Values("0,0", "0,1"),
                          [](const auto& info) { return std::string(info.param[2] == '0' ? "TwoWorkersOneGpu" : "TwoGpus"); });
 

@@ -35,8 +35,9 @@ class DvpWorkspace {
   // folders and checks that they are writable, removes what killed runs
   // left there (temporaries), and reads the model with its cameras
   // downsized to max_image_size (> 0). An empty config_path is
-  // stereo/patch-match.cfg, an empty prior_path stereo/dvp_priors. Throws
-  // naming the file and the fix. A run of one shard (`shard` not All())
+  // stereo/patch-match.cfg, an empty prior_path stereo/dvp_priors (which
+  // may be absent: a run without priors); a prior_path given must exist.
+  // Throws naming the file and the fix. A run of one shard (`shard` not All())
   // shares the lock with the other shards, holds its shard's lock and
   // leaves the temporaries alone: their writers may run on other hosts.
   DvpWorkspace(const std::string& workspace_path, const std::string& workspace_format,
@@ -59,7 +60,7 @@ class DvpWorkspace {
   bool HasPriors() const;
   // The prior's label map and aligned depth of an image, resampled to its
   // working size. Throw naming the file when it is missing, of another
-  // image's aspect ratio, or corrupt.
+  // image's aspect ratio, or corrupt (non-finite values, negative depths).
   HostImage ReadLabels(int image_idx) const;
   HostImage ReadPriorDepth(int image_idx) const;
 
@@ -74,7 +75,8 @@ class DvpWorkspace {
   void RemoveTemporariesOfDeadRuns() const;
   // Why the maps of an image are no finished output, or "" when they are:
   // a missing or corrupt file, a size other than the image's working size,
-  // non-finite values, or a depth map without its normal map.
+  // non-finite values, a negative depth, or a depth map without its normal
+  // map.
   std::string CheckMaps(int image_idx, MapType type) const;
   // A finished problem's depth map (resume), read as strictly as the priors.
   HostImage ReadDepthMap(int image_idx, MapType type) const;
