@@ -6,12 +6,16 @@
 // The reference side of a patch (its mean, variance and weight sum) does not
 // depend on the hypothesis or the view, so it is computed once per pixel
 // update into a RefPatch and reused for every hypothesis and source view.
-// The samples themselves are not stored: PatchCost re-reads them from the
-// reference image and recomputes their bilateral weights. A GPU reserves a
-// kernel's whole stack frame for every thread it could hold resident, and
-// nine stored 36-sample patches per pixel made up 2.9 KB of a 5 KB frame
-// (1.4 GB reserved on an H100); the re-reads hit the cache that the
-// neighbouring threads' patches share.
+// On a GPU the samples themselves are not stored: PatchCost re-reads them
+// from the reference image and recomputes their bilateral weights. A GPU
+// reserves a kernel's whole stack frame for every thread it could hold
+// resident, and nine stored 36-sample patches per pixel made up 2.9 KB of a
+// 5 KB frame (1.4 GB reserved on an H100); the re-reads hit the cache that
+// the neighbouring threads' patches share. A CPU thread has one frame, so
+// the host stores them (RefSamples): the recomputation, an expf and three
+// branches per sample, was a third of the CPU backend's instructions, and
+// it is paid for every hypothesis in every view. Both paths compute the
+// same weights and sum them in the same order, so their costs are equal.
 #pragma once
 
 #include <cstdint>
@@ -62,6 +66,23 @@ DVP_HD void KeepPatchToPriorSurface(PatchSampling* s, const float* w, float tole
   SetSurfaceCentre(&s->prior, s->ref.height, x, y, kMaxSurfaceTan / fx);
 }
 
+#if !defined(__CUDA_ARCH__)
+// The host keeps each patch's samples (see the top of this file).
+#define DVP_STORE_REF_SAMPLES 1
+#endif
+
+// The samples of one reference patch that carry weight, in the order
+// PatchCost visits them (row by row): pixel coordinates, bilateral weight,
+// intensity. Structure of arrays, so that the host compiler vectorises the
+// warp of every sample (PatchCostOfSamples).
+struct RefSamples {
+  int num = 0;
+  alignas(16) float u[kMaxPatchSamples];
+  alignas(16) float v[kMaxPatchSamples];
+  alignas(16) float w[kMaxPatchSamples];
+  alignas(16) float r[kMaxPatchSamples];
+};
+
 struct RefPatch {
   int x = 0, y = 0;  // patch centre (integer pixel)
   int16_t n1 = 0;    // samples per row (and per column)
@@ -79,6 +100,9 @@ struct RefPatch {
   float sum_w = 0;
   float mean = 0;
   float var = 0;
+#if DVP_STORE_REF_SAMPLES
+  RefSamples samples;
+#endif
 };
 
 // Bilateral weight of the reference sample at offset (ox, oy) with
@@ -127,9 +151,19 @@ DVP_HD void GatherRefPatch(const PatchSampling& s, int x, int y, int radius, int
       sw += w;
       swr += w * r;
       swrr += w * r * r;
+#if DVP_STORE_REF_SAMPLES
+      RefSamples& samples = patch->samples;
+      samples.u[num] = static_cast<float>(x + ox);
+      samples.v[num] = static_cast<float>(y + oy);
+      samples.w[num] = w;
+      samples.r[num] = r;
+#endif
       ++num;
     }
   }
+#if DVP_STORE_REF_SAMPLES
+  patch->samples.num = num;
+#endif
   if (num < 4 || sw <= 0) return;
   patch->sum_w = sw;
   patch->mean = swr / sw;
@@ -156,10 +190,23 @@ DVP_HD bool PatchInsideSource(const RefPatch& patch, const ImageView& src, const
   return true;
 }
 
-// 1 - NCC of the reference patch against the source image, warped by H.
-// Returns kMaxCost when the patch has no texture or leaves the source image.
-DVP_HD float PatchCost(const PatchSampling& sampling, const RefPatch& patch, const ImageView& src,
-                       const Homography& H) {
+// 1 - NCC from the weighted sums of the source samples s (sum w s, sum w s^2
+// and sum w r s) and the reference side of the patch.
+DVP_HD float NccCost(const RefPatch& patch, float sws, float swss, float swrs) {
+  const float inv_sw = 1.0f / patch.sum_w;
+  const float mean_s = sws * inv_sw;
+  const float var_s = swss * inv_sw - mean_s * mean_s;
+  if (var_s < kMinVariance) return kMaxCost;
+  const float cov = swrs * inv_sw - patch.mean * mean_s;
+  const float ncc = cov / sqrtf(patch.var * var_s);
+  const float cost = 1.0f - ncc;
+  return cost < 0 ? 0.0f : (cost > kMaxCost ? kMaxCost : cost);
+}
+
+// PatchCost re-reading the reference samples and recomputing their weights
+// (the GPU's way, see the top of this file).
+DVP_HD float PatchCostRecomputed(const PatchSampling& sampling, const RefPatch& patch,
+                                 const ImageView& src, const Homography& H) {
   if (!patch.valid) return kMaxCost;
   const int k_max = patch.n1 / 2;
   float sws = 0, swss = 0, swrs = 0;
@@ -181,14 +228,80 @@ DVP_HD float PatchCost(const PatchSampling& sampling, const RefPatch& patch, con
       swrs += w * r * s;
     }
   }
-  const float inv_sw = 1.0f / patch.sum_w;
-  const float mean_s = sws * inv_sw;
-  const float var_s = swss * inv_sw - mean_s * mean_s;
-  if (var_s < kMinVariance) return kMaxCost;
-  const float cov = swrs * inv_sw - patch.mean * mean_s;
-  const float ncc = cov / sqrtf(patch.var * var_s);
-  const float cost = 1.0f - ncc;
-  return cost < 0 ? 0.0f : (cost > kMaxCost ? kMaxCost : cost);
+  return NccCost(patch, sws, swss, swrs);
+}
+
+#if DVP_STORE_REF_SAMPLES
+// PatchCost over stored samples: the same operations per sample as
+// ApplyHomography and SampleBilinear, in loops without early exits so that
+// the compiler vectorises them, and the same sums in the same order.
+inline float PatchCostOfSamples(const RefPatch& patch, const RefSamples& rs, const ImageView& src,
+                                const Homography& H) {
+  if (!patch.valid) return kMaxCost;
+  const int n = rs.num;
+  const float max_u = src.width - 1.0f, max_v = src.height - 1.0f;
+  alignas(16) float su[kMaxPatchSamples], sv[kMaxPatchSamples];
+  int inside = 1;
+  for (int k = 0; k < n; ++k) {
+    const float u = rs.u[k], v = rs.v[k];
+    const float z = H.h[6] * u + H.h[7] * v + H.h[8];
+    const float inv_z = 1.0f / z;
+    const float x = (H.h[0] * u + H.h[1] * v + H.h[2]) * inv_z;
+    const float y = (H.h[3] * u + H.h[4] * v + H.h[5]) * inv_z;
+    // ApplyHomography's and SampleBilinear's tests; a NaN fails both.
+    inside &= (z > 1e-8f) & (x >= 0.0f) & (y >= 0.0f) & (x <= max_u) & (y <= max_v);
+    su[k] = x;
+    sv[k] = y;
+  }
+  if (!inside) return kMaxCost;
+  // SampleBilinear's pixels: the top left one's index and the steps to its
+  // right and lower neighbours (0 on the last column or row).
+  alignas(16) int top_left[kMaxPatchSamples], right[kMaxPatchSamples], down[kMaxPatchSamples];
+  for (int k = 0; k < n; ++k) {
+    const int x0 = static_cast<int>(su[k]);
+    const int y0 = static_cast<int>(sv[k]);
+    top_left[k] = y0 * src.width + x0;
+    right[k] = x0 + 1 < src.width ? 1 : 0;
+    down[k] = y0 + 1 < src.height ? src.width : 0;
+    su[k] -= static_cast<float>(x0);
+    sv[k] -= static_cast<float>(y0);
+  }
+  // The loads are gathers, the one part left scalar.
+  alignas(16) float a[kMaxPatchSamples], b[kMaxPatchSamples], c[kMaxPatchSamples],
+      d[kMaxPatchSamples];
+  for (int k = 0; k < n; ++k) {
+    const float* p = src.data + top_left[k];
+    a[k] = p[0];
+    b[k] = p[right[k]];
+    c[k] = p[down[k]];
+    d[k] = p[down[k] + right[k]];
+  }
+  alignas(16) float ws[kMaxPatchSamples], wss[kMaxPatchSamples], wrs[kMaxPatchSamples];
+  for (int k = 0; k < n; ++k) {
+    const float s = BilinearMix(su[k], sv[k], a[k], b[k], c[k], d[k]);
+    ws[k] = rs.w[k] * s;
+    wss[k] = ws[k] * s;
+    wrs[k] = rs.w[k] * rs.r[k] * s;
+  }
+  float sws = 0, swss = 0, swrs = 0;
+  for (int k = 0; k < n; ++k) {  // in order: the sums of PatchCostRecomputed
+    sws += ws[k];
+    swss += wss[k];
+    swrs += wrs[k];
+  }
+  return NccCost(patch, sws, swss, swrs);
+}
+#endif
+
+// 1 - NCC of the reference patch against the source image, warped by H.
+// Returns kMaxCost when the patch has no texture or leaves the source image.
+DVP_HD float PatchCost(const PatchSampling& sampling, const RefPatch& patch, const ImageView& src,
+                       const Homography& H) {
+#if DVP_STORE_REF_SAMPLES
+  return PatchCostOfSamples(patch, patch.samples, src, H);
+#else
+  return PatchCostRecomputed(sampling, patch, src, H);
+#endif
 }
 
 }  // namespace dvp

@@ -97,6 +97,51 @@ TEST(GatherRefPatch, LabelsConfineThePatchToItsArea) {
   EXPECT_TRUE(patch.valid);
 }
 
+#if DVP_STORE_REF_SAMPLES
+// The host's PatchCost reads the samples stored at gather time; the GPU's
+// re-reads and reweighs them. They must agree to the bit, on patches that
+// the labels and the prior surface thin out, at the image border, and
+// warped partly out of the source.
+TEST(PatchCost, StoredSamplesCostWhatRecomputedSamplesCost) {
+  const int w = 48, h = 40;
+  std::vector<float> image(w * h), labels(w * h), prior(w * h);
+  Rng rng = Rng::ForPixel(7, 0, 0);
+  for (int i = 0; i < w * h; ++i) {
+    image[i] = rng.Uniform();
+    labels[i] = static_cast<float>(static_cast<int>(3 * rng.Uniform())) - 1.0f;  // -1, 0, 1
+    prior[i] = 0.5f + 0.2f * rng.Uniform();
+  }
+  const ImageView ref{image.data(), w, h};
+  std::vector<float> src_data(image.rbegin(), image.rend());
+  const ImageView src{src_data.data(), w, h};
+  const Intrinsics K = testing::TestIntrinsics(w, h);
+  int compared = 0, finite = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int x = static_cast<int>(w * rng.Uniform()), y = static_cast<int>(h * rng.Uniform());
+    PatchSampling sampling =
+        MakePatchSampling(ref, 0.2f, 5.0f, trial % 2 ? labels.data() : nullptr);
+    if (trial % 3 == 0) KeepPatchToPriorSurface(&sampling, prior.data(), 0.1f, K.fx, x, y);
+    RefPatch patch;
+    GatherRefPatch(sampling, x, y, 5, trial % 4 ? 2 : 5, &patch, labels[y * w + x]);
+    Plane plane;
+    plane.depth = 1.0f + 2.0f * rng.Uniform();
+    plane.n = Normalized(MakeVec3(rng.Uniform() - 0.5f, rng.Uniform() - 0.5f, -1.0f));
+    const Rigid src_from_ref = testing::TranslatedCamera(
+        MakeVec3(0.4f * (rng.Uniform() - 0.5f), 0.2f * (rng.Uniform() - 0.5f), 0));
+    const Homography H =
+        PlaneHomography(K, K, src_from_ref, plane.n, PlaneOffset(K, plane, x, y));
+    const float stored = PatchCost(sampling, patch, src, H);
+    const float recomputed = PatchCostRecomputed(sampling, patch, src, H);
+    ASSERT_EQ(stored, recomputed) << "trial " << trial;
+    ++compared;
+    finite += stored < kMaxCost;
+  }
+  // Most patches are valid and land inside the source.
+  EXPECT_EQ(compared, 400);
+  EXPECT_GT(finite, 200);
+}
+#endif
+
 }  // namespace
 }  // namespace dvp
 }  // namespace mvs

@@ -198,6 +198,14 @@ struct ImageView {
 
 DVP_HD float At(const ImageView& img, int x, int y) { return img.data[y * img.width + x]; }
 
+// The bilinear interpolation of the four pixels around a sample, at
+// fractions (ax, ay) from the top left one (a; b right of it, c below it).
+DVP_HD float BilinearMix(float ax, float ay, float a, float b, float c, float d) {
+  const float top = (1 - ax) * a + ax * b;
+  const float bottom = (1 - ax) * c + ax * d;
+  return (1 - ay) * top + ay * bottom;
+}
+
 // Bilinear sample at pixel-centre coordinates (integer = centre of a pixel).
 // Samples outside the image are rejected (never wrapped or clamped): a patch
 // that leaves the source image must not match wrapped-around content.
@@ -209,11 +217,8 @@ DVP_HD bool SampleBilinear(const ImageView& img, float x, float y, float* value)
   const int y0 = static_cast<int>(y);
   const int x1 = x0 + 1 < img.width ? x0 + 1 : x0;
   const int y1 = y0 + 1 < img.height ? y0 + 1 : y0;
-  const float ax = x - x0;
-  const float ay = y - y0;
-  const float top = (1 - ax) * At(img, x0, y0) + ax * At(img, x1, y0);
-  const float bottom = (1 - ax) * At(img, x0, y1) + ax * At(img, x1, y1);
-  *value = (1 - ay) * top + ay * bottom;
+  *value = BilinearMix(x - x0, y - y0, At(img, x0, y0), At(img, x1, y0), At(img, x0, y1),
+                       At(img, x1, y1));
   return true;
 }
 
