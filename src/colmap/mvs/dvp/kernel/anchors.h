@@ -33,12 +33,39 @@ DVP_HD float RegularViewCost(const PassContext& ctx, const PatchSampling& sampli
   return PatchCost(sampling, patch, view.image, H);
 }
 
+// The mean cost over the views of `mask` of the plane at depth `depth`
+// with `plane`'s normal, the cost curve's value there.
+DVP_HD float SweepCost(const PassContext& ctx, const PatchSampling& sampling,
+                       const RefPatch& patch, uint32_t mask, const Plane& plane, float depth,
+                       float u, float v) {
+  Plane h = plane;
+  h.depth = depth;
+  float sum = 0;
+  int num = 0;
+  for (int j = 0; j < ctx.num_views; ++j) {
+    if (!((mask >> j) & 1u)) continue;
+    sum += RegularViewCost(ctx, sampling, patch, j, h, u, v);
+    ++num;
+  }
+  return num > 0 ? sum / num : kMaxCost;
+}
+
+// Sample i of a sweep of n visited from the middle outwards, where the
+// curve's first lower cost, which decides an unreliable pixel, is likeliest.
+DVP_HD int SweepOrder(int i, int n) {
+  const int mid = (n - 1) / 2;
+  return (i & 1) ? mid + (i + 1) / 2 : mid - i / 2;
+}
+
 // APD-style reliability: sweep the depth along the epipolar line of the
 // selected view with the widest baseline (+-reliability_range px, same
 // normal) and call the pixel reliable when its cost curve has one clear
 // minimum at the current depth: a low cost there, and every hypothesis at
 // least 6 px away costs clearly more. Textureless pixels have flat curves
 // (or no valid patch at all) and come out unreliable.
+// The verdict needs no sample between the centre and 6 px, and none after
+// the first far sample within the margin of the centre's cost (the lowest
+// far cost only falls): those are not evaluated.
 DVP_HD bool ClassifyReliable(const PassContext& ctx, int x, int y) {
   const int idx = PixelIndex(ctx, x, y);
   const KernelParams& p = ctx.params;
@@ -72,31 +99,32 @@ DVP_HD bool ClassifyReliable(const PassContext& ctx, int x, int y) {
   const SourceView& sv = ctx.views[sweep_view];
   const EpipolarRay e = MakeEpipolarRay(ctx.K, sv.K, sv.src_from_ref, u, v);
 
-  float centre_cost = kMaxCost;
-  float far_min = kMaxCost;
   const int n = p.reliability_samples < 3 ? 3 : p.reliability_samples;
+  auto shift_of = [&](int s) {
+    return -p.reliability_range + 2.0f * p.reliability_range * s / (n - 1);
+  };
+  float centre_cost = kMaxCost;
   for (int s = 0; s < n; ++s) {
-    const float shift = -p.reliability_range + 2.0f * p.reliability_range * s / (n - 1);
-    const bool centre = fabsf(shift) < 1e-3f;
-    const float depth = centre ? plane.depth : EpipolarShiftDepth(e, plane.depth, shift);
-    if (!(depth > 0)) continue;
-    Plane h = plane;
-    h.depth = depth;
-    float sum = 0;
-    int num = 0;
-    for (int j = 0; j < ctx.num_views; ++j) {
-      if (!((mask >> j) & 1u)) continue;
-      sum += RegularViewCost(ctx, sampling, patch, j, h, u, v);
-      ++num;
-    }
-    const float cost = num > 0 ? sum / num : kMaxCost;
-    if (centre) {
-      centre_cost = cost;
-    } else if (fabsf(shift) >= 6.0f && cost < far_min) {
-      far_min = cost;
+    if (fabsf(shift_of(s)) < 1e-3f) {
+      centre_cost = SweepCost(ctx, sampling, patch, mask, plane, plane.depth, u, v);
+      break;
     }
   }
-  return centre_cost <= p.reliable_max_cost && far_min - centre_cost >= p.reliable_margin;
+  if (!(centre_cost <= p.reliable_max_cost)) return false;
+  float far_min = kMaxCost;
+  if (!(far_min - centre_cost >= p.reliable_margin)) return false;
+  for (int i = 0; i < n; ++i) {
+    const float shift = shift_of(SweepOrder(i, n));
+    if (!(fabsf(shift) >= 6.0f)) continue;
+    const float depth = EpipolarShiftDepth(e, plane.depth, shift);
+    if (!(depth > 0)) continue;
+    const float cost = SweepCost(ctx, sampling, patch, mask, plane, depth, u, v);
+    if (cost < far_min) {
+      far_min = cost;
+      if (!(far_min - centre_cost >= p.reliable_margin)) return false;
+    }
+  }
+  return true;
 }
 
 // Least-squares plane through the anchors' current 3D points. A 3D plane is

@@ -77,6 +77,88 @@ TEST(ClassifyReliable, TexturedAtTrueDepthIsReliableTexturelessIsNot) {
   EXPECT_FALSE(ClassifyReliable(flat.ctx, 48, 36));
 }
 
+// ClassifyReliable as it evaluated every sample of the sweep: the oracle
+// for the samples the kernel leaves out.
+bool ReliableByFullSweep(const PassContext& ctx, int x, int y) {
+  const int idx = PixelIndex(ctx, x, y);
+  const KernelParams& p = ctx.params;
+  const Plane plane = ctx.state.planes[idx];
+  const uint32_t mask = ctx.state.view_masks[idx];
+  if (!(plane.depth > 0) || mask == 0) return false;
+  const PatchSampling sampling = ReferenceSampling(ctx, x, y);
+  RefPatch patch;
+  GatherRefPatch(sampling, x, y, p.patch_radius, p.patch_step, &patch, LabelAt(ctx, x, y));
+  if (!patch.valid) return false;
+  const float u = static_cast<float>(x), v = static_cast<float>(y);
+  int sweep_view = -1;
+  float best_speed = 0;
+  for (int j = 0; j < ctx.num_views; ++j) {
+    if (!((mask >> j) & 1u)) continue;
+    const EpipolarRay e = MakeEpipolarRay(ctx.K, ctx.views[j].K, ctx.views[j].src_from_ref, u, v);
+    float u0, v0, u1, v1;
+    if (!EpipolarPoint(e, plane.depth, &u0, &v0) ||
+        !EpipolarPoint(e, plane.depth * 1.01f, &u1, &v1)) {
+      continue;
+    }
+    const float speed = (u1 - u0) * (u1 - u0) + (v1 - v0) * (v1 - v0);
+    if (speed > best_speed) {
+      best_speed = speed;
+      sweep_view = j;
+    }
+  }
+  if (sweep_view < 0) return false;
+  const SourceView& sv = ctx.views[sweep_view];
+  const EpipolarRay e = MakeEpipolarRay(ctx.K, sv.K, sv.src_from_ref, u, v);
+  float centre_cost = kMaxCost, far_min = kMaxCost;
+  const int n = p.reliability_samples < 3 ? 3 : p.reliability_samples;
+  for (int s = 0; s < n; ++s) {
+    const float shift = -p.reliability_range + 2.0f * p.reliability_range * s / (n - 1);
+    const bool centre = fabsf(shift) < 1e-3f;
+    const float depth = centre ? plane.depth : EpipolarShiftDepth(e, plane.depth, shift);
+    if (!(depth > 0)) continue;
+    const float cost = SweepCost(ctx, sampling, patch, mask, plane, depth, u, v);
+    if (centre) {
+      centre_cost = cost;
+    } else if (fabsf(shift) >= 6.0f && cost < far_min) {
+      far_min = cost;
+    }
+  }
+  return centre_cost <= p.reliable_max_cost && far_min - centre_cost >= p.reliable_margin;
+}
+
+// The sweep stops at the first far sample that decides the verdict; the
+// verdict must be the full sweep's, on planes near and far from the truth.
+TEST(ClassifyReliable, StoppingEarlyKeepsTheFullSweepsVerdict) {
+  TexturedPlane plane;
+  plane.poster_min_x = -0.3f;  // a plain margin around a textured poster
+  plane.poster_max_x = 0.3f;
+  plane.poster_min_y = -0.25f;
+  plane.poster_max_y = 0.25f;
+  HostContext hc(96, 72, plane);
+  Rng rng = Rng::ForPixel(3, 4, 5);
+  // Depths up to about 5 px of disparity off: the curve's minimum lies
+  // anywhere from the centre to past the first far samples.
+  for (auto& p : hc.planes) p.depth = 2.0f / (1.0f + 0.9f * (rng.Uniform() - 0.5f));
+  // 20 samples have none at the centre: no pixel is reliable then. A short
+  // sweep with a wide margin makes the samples next to 6 px decide.
+  for (int samples : {21, 20, 13}) {
+    hc.ctx.params.reliability_samples = samples;
+    hc.ctx.params.reliability_range = samples == 13 ? 12.0f : 30.0f;
+    hc.ctx.params.reliable_margin = samples == 13 ? 0.3f : 0.1f;
+    int reliable = 0, unreliable = 0;
+    for (int y = 0; y < hc.height; y += 2) {
+      for (int x = 0; x < hc.width; x += 2) {
+        const bool verdict = ClassifyReliable(hc.ctx, x, y);
+        ASSERT_EQ(verdict, ReliableByFullSweep(hc.ctx, x, y)) << x << ", " << y;
+        reliable += verdict;
+        unreliable += !verdict;
+      }
+    }
+    EXPECT_EQ(reliable > 50, samples != 20) << samples;
+    EXPECT_GT(unreliable, 50) << samples;
+  }
+}
+
 TEST(FitInverseDepthPlane, RecoversATiltedPlane) {
   const Intrinsics K{300, 300, 160, 120};
   Plane truth;
