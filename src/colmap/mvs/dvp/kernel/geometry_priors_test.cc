@@ -247,6 +247,58 @@ TEST(ViewCost, AnchorWarpedOutOfTheSourceImage) {
   EXPECT_EQ(by_far.anchor_masks[1] & 1u, 1u);
 }
 
+// Refinement stops evaluating a hypothesis's views once its partial score
+// reaches the best score; ScoreBelow must still say exactly whether the
+// full WeightedCost plus the penalty scores below the bound.
+TEST(ScoreBelow, DecidesAsTheFullWeightedCostDoes) {
+  testing::TexturedPlane plane;
+  const int w = 96, h = 72;
+  const Intrinsics K = testing::TestIntrinsics(w, h);
+  const HostImage ref = testing::RenderPlane(plane, K, Rigid(), w, h);
+  Rng rng = Rng::ForPixel(8, 9, 10);
+  std::vector<SourceView> views(4);
+  std::vector<HostImage> imgs;
+  for (auto& view : views) {
+    const Vec3 c = MakeVec3(0.5f * (rng.Uniform() - 0.5f), 0.3f * (rng.Uniform() - 0.5f), 0);
+    view.K = K;
+    view.src_from_ref = testing::TranslatedCamera(c);
+    view.ref_from_src = testing::TranslatedCamera(-c);
+    imgs.push_back(testing::RenderPlane(plane, K, view.src_from_ref, w, h));
+  }
+  for (size_t j = 0; j < views.size(); ++j) views[j].image = ImageView{imgs[j].data.data(), w, h};
+  PassContext ctx;
+  ctx.ref = ImageView{ref.data.data(), w, h};
+  ctx.K = K;
+  ctx.views = views.data();
+  ctx.num_views = static_cast<int>(views.size());
+  int below = 0, not_below = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int x = 10 + static_cast<int>(76 * rng.Uniform());
+    const int y = 10 + static_cast<int>(52 * rng.Uniform());
+    PatchSet ps;
+    ps.sampling = MakePatchSampling(ctx.ref, 0.2f, 5.0f);
+    GatherRefPatch(ps.sampling, x, y, 5, 2, &ps.centre);
+    float weights[4];
+    for (float& wj : weights) wj = rng.Uniform() < 0.25f ? 0.0f : rng.Uniform();
+    Plane hyp;
+    hyp.depth = 2.0f * (1.0f + 0.3f * (rng.Uniform() - 0.5f));
+    const float penalty = 0.1f * rng.Uniform();
+    const float full = WeightedCost(ctx, ps, hyp, x, y, weights);
+    // Bounds on both sides of the full score, and the score itself.
+    const float score = full + penalty;
+    for (float bound : {score, score * (0.5f + rng.Uniform()), nextafterf(score, 10.0f)}) {
+      float cost = -1.0f;
+      const bool is_below = ScoreBelow(ctx, ps, hyp, x, y, weights, penalty, bound, &cost);
+      ASSERT_EQ(is_below, score < bound) << trial;
+      if (is_below) ASSERT_EQ(cost, full) << trial;
+      below += is_below;
+      not_below += !is_below;
+    }
+  }
+  EXPECT_GT(below, 100);
+  EXPECT_GT(not_below, 100);
+}
+
 }  // namespace
 }  // namespace dvp
 }  // namespace mvs

@@ -141,6 +141,38 @@ DVP_HD float WeightedCost(const PassContext& ctx, const PatchSet& ps, const Plan
   return sum_w > 0 ? sum / sum_w : kMaxCost;
 }
 
+// Whether every view cost is at least 0 (the deformable cost's weights
+// lie in [0, 1], the geometric term adds), as a partial WeightedCost's
+// bound needs (ScoreBelow).
+DVP_HD bool ViewCostsNonNegative(const KernelParams& p) {
+  return p.lambda >= 0 && p.lambda <= 1 && p.geom_weight >= 0 && p.geom_max_error >= 0;
+}
+
+// Whether a plane scores below `bound`: its WeightedCost plus `penalty`,
+// summed in WeightedCost's order. With non-negative view costs the sum
+// only grows and rounding is monotonic, so once the partial sum scores
+// `bound` or more the rest of the views cannot bring it below: they are
+// not evaluated. Sets *cost when it does score below.
+DVP_HD bool ScoreBelow(const PassContext& ctx, const PatchSet& ps, const Plane& plane, float u,
+                       float v, const float* weights, float penalty, float bound, float* cost) {
+  float sum_w = 0;
+  for (int j = 0; j < ctx.num_views; ++j) {
+    if (weights[j] > 0) sum_w += weights[j];
+  }
+  if (!(sum_w > 0) || !ViewCostsNonNegative(ctx.params)) {
+    *cost = WeightedCost(ctx, ps, plane, u, v, weights);
+    return *cost + penalty < bound;
+  }
+  float sum = 0;
+  for (int j = 0; j < ctx.num_views; ++j) {
+    if (!(weights[j] > 0)) continue;
+    sum += weights[j] * ViewCost(ctx, ps, j, plane, u, v);
+    if (!(sum / sum_w + penalty < bound)) return false;
+  }
+  *cost = sum / sum_w;
+  return true;
+}
+
 DVP_HD float RandomDepth(const KernelParams& p, Rng* rng) {
   // Uniform in inverse depth: uniform steps along the epipolar line.
   const float inv_min = 1.0f / p.depth_max, inv_max = 1.0f / p.depth_min;
@@ -358,10 +390,10 @@ DVP_HD void RefineBest(const PassContext& ctx, const PatchSet& ps, int x, int y,
   refined[4].depth = plane.depth; refined[4].n = pert_normal;
   refined[5].depth = pert_depth;  refined[5].n = pert_normal;
   for (int h = 0; h < 6; ++h) {
-    const float cost = WeightedCost(ctx, ps, refined[h], u, v, weights);
-    const float score = cost + PriorPenalty(p, prior, refined[h]);
-    if (score < best->score) {
-      best->score = score;
+    const float penalty = PriorPenalty(p, prior, refined[h]);
+    float cost;
+    if (ScoreBelow(ctx, ps, refined[h], u, v, weights, penalty, best->score, &cost)) {
+      best->score = cost + penalty;
       best->cost = cost;
       best->plane = refined[h];
     }
