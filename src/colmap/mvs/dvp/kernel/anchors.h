@@ -199,6 +199,21 @@ DVP_HD bool FitAnchorPlaneRobust(const Intrinsics& K, const float* us, const flo
   return FitInverseDepthPlane(K, iu, iv, id, m, u, v, plane);
 }
 
+// Whether the window [x0, x1] x [y0, y1] may hold a reliable pixel: false
+// only when the reliable counts say it holds none inside the image.
+DVP_HD bool MayHoldReliable(const PassContext& ctx, int x0, int y0, int x1, int y1) {
+  const int32_t* counts = ctx.state.reliable_counts;
+  if (counts == nullptr) return true;
+  x0 = x0 < 0 ? 0 : x0;
+  y0 = y0 < 0 ? 0 : y0;
+  x1 = x1 >= ctx.ref.width ? ctx.ref.width - 1 : x1;
+  y1 = y1 >= ctx.ref.height ? ctx.ref.height - 1 : y1;
+  if (x0 > x1 || y0 > y1) return false;
+  const int stride = ctx.ref.width + 1;
+  return counts[(y1 + 1) * stride + x1 + 1] - counts[y0 * stride + x1 + 1] -
+             counts[(y1 + 1) * stride + x0] + counts[y0 * stride + x0] > 0;
+}
+
 // Anchor search for an unreliable pixel: in each of 8 sectors around p,
 // walk outwards (radii 2, 4, 8, 16, 32, then +25 px) and take, at the first
 // radius that has any, the reliable pixel of lowest cost among a few jittered
@@ -252,6 +267,7 @@ DVP_HD void SearchAnchors(const PassContext& ctx, int x, int y) {
         // around it (as APD replaces it by the nearest reliable pixel): thin
         // reliable structures such as creases and seams are hit that way.
         const int k = radius < 8 ? 1 : (radius < 32 ? 2 : 3);
+        if (!MayHoldReliable(ctx, tx - k, ty - k, tx + k, ty + k)) continue;
         for (int dy = -k; dy <= k; ++dy) {
           for (int dx = -k; dx <= k; ++dx) {
             const int ax = tx + dx, ay = ty + dy;

@@ -251,6 +251,65 @@ TEST(SearchAnchors, AreaFallbackGivesAnchorsWhereTheOwnAreaHasNone) {
   }
 }
 
+// The reliable counts only let the search skip windows without a reliable
+// pixel: with and without them, every pixel gets the same anchors.
+TEST(SearchAnchors, ReliableCountsChangeNoAnchor) {
+  TexturedPlane plane;
+  HostContext hc(96, 72, plane);
+  Rng rng = Rng::ForPixel(5, 6, 7);
+  hc.labels.assign(hc.reliable.size(), 0.0f);
+  for (int y = 0; y < hc.height; ++y)
+    for (int x = 0; x < hc.width; ++x) {
+      const int i = y * hc.width + x;
+      // Sparse reliable pixels, none in a band: long walks and empty windows.
+      hc.reliable[i] = (x < 30 || x > 60) && rng.Uniform() < 0.05f;
+      hc.costs[i] = rng.Uniform();
+      hc.labels[i] = x < 70 ? 0.0f : 1.0f;
+    }
+  hc.ctx.state.labels = hc.labels.data();
+  const int stride = hc.width + 1;
+  std::vector<int32_t> counts(static_cast<size_t>(stride) * (hc.height + 1), 0);
+  for (int y = 0; y < hc.height; ++y)
+    for (int x = 0; x < hc.width; ++x) {
+      counts[(y + 1) * stride + x + 1] = counts[y * stride + x + 1] + counts[(y + 1) * stride + x] -
+                                         counts[y * stride + x] + hc.reliable[y * hc.width + x];
+    }
+  // The window test against counting by hand, windows partly outside included.
+  hc.ctx.state.reliable_counts = counts.data();
+  for (int trial = 0; trial < 500; ++trial) {
+    const int x0 = static_cast<int>(110 * rng.Uniform()) - 7;
+    const int y0 = static_cast<int>(86 * rng.Uniform()) - 7;
+    const int k = 1 + static_cast<int>(3 * rng.Uniform());
+    bool any = false;
+    for (int y = y0; y <= y0 + 2 * k; ++y)
+      for (int x = x0; x <= x0 + 2 * k; ++x) any = any || (InImage(hc.ctx, x, y) && hc.reliable[y * hc.width + x]);
+    ASSERT_EQ(MayHoldReliable(hc.ctx, x0, y0, x0 + 2 * k, y0 + 2 * k), any) << trial;
+  }
+  for (bool fallback : {false, true}) {
+    hc.ctx.params.edge_aligned_anchors = true;
+    hc.ctx.params.anchor_area_fallback = fallback;
+    int with_anchors = 0;
+    for (int y = 0; y < hc.height; y += 3) {
+      for (int x = 0; x < hc.width; x += 3) {
+        const int idx = y * hc.width + x;
+        hc.ctx.state.reliable_counts = nullptr;
+        SearchAnchors(hc.ctx, x, y);
+        const std::vector<int16_t> scanned(hc.anchors.begin() + 2 * kNumAnchors * idx,
+                                           hc.anchors.begin() + 2 * kNumAnchors * (idx + 1));
+        const int num_scanned = hc.num_anchors[idx];
+        hc.ctx.state.reliable_counts = counts.data();
+        SearchAnchors(hc.ctx, x, y);
+        ASSERT_EQ(hc.num_anchors[idx], num_scanned) << x << ", " << y;
+        for (int a = 0; a < 2 * num_scanned; ++a) {
+          ASSERT_EQ(hc.anchors[2 * kNumAnchors * idx + a], scanned[a]) << x << ", " << y;
+        }
+        with_anchors += num_scanned > 0;
+      }
+    }
+    EXPECT_GT(with_anchors, 100);
+  }
+}
+
 }  // namespace
 }  // namespace dvp
 }  // namespace mvs

@@ -93,6 +93,7 @@ class CpuExecutor {
   }
   void SearchAnchors(const KernelParams& params) {
     ctx_.params = params;
+    CountReliable();
     ForAllPixels([&](int x, int y) { dvp::SearchAnchors(ctx_, x, y); });
   }
   void Update(const KernelParams& params) {
@@ -128,12 +129,27 @@ class CpuExecutor {
     }
   }
 
+  // The summed-area table of the reliable flags that Classify wrote.
+  void CountReliable() {
+    const int stride = width_ + 1;
+    reliable_counts_.assign(static_cast<size_t>(stride) * (height_ + 1), 0);
+    for (int y = 0; y < height_; ++y) {
+      int32_t row = 0;
+      for (int x = 0; x < width_; ++x) {
+        row += reliable_[PixelIndex(ctx_, x, y)];
+        reliable_counts_[(y + 1) * stride + x + 1] = reliable_counts_[y * stride + x + 1] + row;
+      }
+    }
+    ctx_.state.reliable_counts = reliable_counts_.data();
+  }
+
   int num_threads_;
   int width_ = 0, height_ = 0;
   std::vector<Plane> planes_;
   std::vector<float> costs_;
   std::vector<uint32_t> masks_;
   std::vector<uint8_t> reliable_;
+  std::vector<int32_t> reliable_counts_;
   std::vector<int16_t> anchors_;
   std::vector<uint32_t> anchor_masks_;
   std::vector<uint8_t> num_anchors_;

@@ -37,6 +37,11 @@ struct PixelState {
   // Views with a positive view-selection weight at the last update.
   uint32_t* view_masks = nullptr;
   uint8_t* reliable = nullptr;
+  // Summed-area table of `reliable`, (width + 1) x (height + 1) entries:
+  // entry (x, y) counts the reliable pixels above and left of pixel (x, y).
+  // It lets the anchor search skip windows without a reliable pixel;
+  // nullptr: none, every window is scanned (the CUDA backend).
+  const int32_t* reliable_counts = nullptr;
   // kNumAnchors (x, y) pairs per pixel, and how many are set.
   int16_t* anchors = nullptr;
   // The view masks of those anchors when they were found (S''_ij needs the
