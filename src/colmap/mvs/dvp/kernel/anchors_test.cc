@@ -282,7 +282,8 @@ TEST(SearchAnchors, ReliableCountsChangeNoAnchor) {
     const int k = 1 + static_cast<int>(3 * rng.Uniform());
     bool any = false;
     for (int y = y0; y <= y0 + 2 * k; ++y)
-      for (int x = x0; x <= x0 + 2 * k; ++x) any = any || (InImage(hc.ctx, x, y) && hc.reliable[y * hc.width + x]);
+      for (int x = x0; x <= x0 + 2 * k; ++x)
+        any = any || (InImage(hc.ctx, x, y) && hc.reliable[y * hc.width + x]);
     ASSERT_EQ(MayHoldReliable(hc.ctx, x0, y0, x0 + 2 * k, y0 + 2 * k), any) << trial;
   }
   for (bool fallback : {false, true}) {

@@ -66,21 +66,29 @@ DVP_HD void KeepPatchToPriorSurface(PatchSampling* s, const float* w, float tole
   SetSurfaceCentre(&s->prior, s->ref.height, x, y, kMaxSurfaceTan / fx);
 }
 
-#if !defined(__CUDA_ARCH__)
-// The host keeps each patch's samples (see the top of this file).
+#if !defined(__CUDACC__)
+// The host keeps each patch's samples (see the top of this file). The CUDA
+// translation unit never sees that path, its host side included.
 #define DVP_STORE_REF_SAMPLES 1
 #endif
 
+// Samples are processed in groups of this many, one group a vector.
+constexpr int kSampleLanes = 4;
+static_assert(kMaxPatchSamples % kSampleLanes == 0, "whole groups");
+
 // The samples of one reference patch that carry weight, in the order
 // PatchCost visits them (row by row): pixel coordinates, bilateral weight,
-// intensity. Structure of arrays, so that the host compiler vectorises the
-// warp of every sample (PatchCostOfSamples).
+// weight times intensity. Structure of arrays, padded to whole groups with
+// copies of the last sample of weight 0 (they add exact zeros to the sums
+// and lie where that sample lies), so that the host compiler vectorises
+// every step of PatchCostOfSamples but the gathers.
 struct RefSamples {
-  int num = 0;
+  int num = 0;     // samples that carry weight
+  int padded = 0;  // num rounded up to whole groups
   alignas(16) float u[kMaxPatchSamples];
   alignas(16) float v[kMaxPatchSamples];
   alignas(16) float w[kMaxPatchSamples];
-  alignas(16) float r[kMaxPatchSamples];
+  alignas(16) float wr[kMaxPatchSamples];
 };
 
 struct RefPatch {
@@ -156,13 +164,21 @@ DVP_HD void GatherRefPatch(const PatchSampling& s, int x, int y, int radius, int
       samples.u[num] = static_cast<float>(x + ox);
       samples.v[num] = static_cast<float>(y + oy);
       samples.w[num] = w;
-      samples.r[num] = r;
+      samples.wr[num] = w * r;
 #endif
       ++num;
     }
   }
 #if DVP_STORE_REF_SAMPLES
-  patch->samples.num = num;
+  RefSamples& samples = patch->samples;
+  samples.num = num;
+  samples.padded = (num + kSampleLanes - 1) / kSampleLanes * kSampleLanes;
+  for (int k = num; k < samples.padded; ++k) {
+    samples.u[k] = samples.u[num - 1];
+    samples.v[k] = samples.v[num - 1];
+    samples.w[k] = 0.0f;
+    samples.wr[k] = 0.0f;
+  }
 #endif
   if (num < 4 || sw <= 0) return;
   patch->sum_w = sw;
@@ -234,14 +250,16 @@ DVP_HD float PatchCostRecomputed(const PatchSampling& sampling, const RefPatch& 
 #if DVP_STORE_REF_SAMPLES
 // PatchCost over stored samples: the same operations per sample as
 // ApplyHomography and SampleBilinear, in loops without early exits so that
-// the compiler vectorises them, and the same sums in the same order.
+// the compiler vectorises them, and the same sums in the same order (the
+// padding adds zeros).
 inline float PatchCostOfSamples(const RefPatch& patch, const RefSamples& rs, const ImageView& src,
                                 const Homography& H) {
   if (!patch.valid) return kMaxCost;
-  const int n = rs.num;
+  // Whole groups: the compiler knows the loops need no remainder.
+  const int n = rs.padded / kSampleLanes * kSampleLanes;
   const float max_u = src.width - 1.0f, max_v = src.height - 1.0f;
   alignas(16) float su[kMaxPatchSamples], sv[kMaxPatchSamples];
-  int inside = 1;
+  int outside = 0;
   for (int k = 0; k < n; ++k) {
     const float u = rs.u[k], v = rs.v[k];
     const float z = H.h[6] * u + H.h[7] * v + H.h[8];
@@ -249,11 +267,11 @@ inline float PatchCostOfSamples(const RefPatch& patch, const RefSamples& rs, con
     const float x = (H.h[0] * u + H.h[1] * v + H.h[2]) * inv_z;
     const float y = (H.h[3] * u + H.h[4] * v + H.h[5]) * inv_z;
     // ApplyHomography's and SampleBilinear's tests; a NaN fails both.
-    inside &= (z > 1e-8f) & (x >= 0.0f) & (y >= 0.0f) & (x <= max_u) & (y <= max_v);
+    outside |= !((z > 1e-8f) & (x >= 0.0f) & (y >= 0.0f) & (x <= max_u) & (y <= max_v));
     su[k] = x;
     sv[k] = y;
   }
-  if (!inside) return kMaxCost;
+  if (outside) return kMaxCost;
   // SampleBilinear's pixels: the top left one's index and the steps to its
   // right and lower neighbours (0 on the last column or row).
   alignas(16) int top_left[kMaxPatchSamples], right[kMaxPatchSamples], down[kMaxPatchSamples];
@@ -281,7 +299,7 @@ inline float PatchCostOfSamples(const RefPatch& patch, const RefSamples& rs, con
     const float s = BilinearMix(su[k], sv[k], a[k], b[k], c[k], d[k]);
     ws[k] = rs.w[k] * s;
     wss[k] = ws[k] * s;
-    wrs[k] = rs.w[k] * rs.r[k] * s;
+    wrs[k] = rs.wr[k] * s;
   }
   float sws = 0, swss = 0, swrs = 0;
   for (int k = 0; k < n; ++k) {  // in order: the sums of PatchCostRecomputed
