@@ -30,7 +30,7 @@ DVP_HD float RegularViewCost(const PassContext& ctx, const PatchSampling& sampli
   if (!(c > 0)) return kMaxCost;
   const SourceView& view = ctx.views[j];
   const Homography H = PlaneHomography(ctx.K, view.K, view.src_from_ref, plane.n, c);
-  return PatchCost(sampling, patch, view.image, H);
+  return SourcePatchCost(sampling, patch, view, H);
 }
 
 // The mean cost over the views of `mask` of the plane at depth `depth`

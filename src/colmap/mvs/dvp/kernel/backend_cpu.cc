@@ -2,6 +2,7 @@
 // The CPU backend: the pass schedule as OpenMP loops over the shared
 // per-pixel code. It is the fallback for machines without CUDA and the
 // reference the CUDA backend is compared with.
+#include <algorithm>
 #include <stdexcept>
 
 #include "colmap/mvs/dvp/kernel/backend.h"
@@ -16,6 +17,20 @@ namespace colmap {
 namespace mvs {
 namespace dvp {
 namespace {
+
+// A copy of `image` with its last column and row replicated once, the
+// layout PatchCostOfSamples samples without clamping (GatherBilinearPixels).
+ImageView PadImage(const HostImage& image, std::vector<float>* padded) {
+  const int w = image.width, h = image.height, stride = w + 1;
+  padded->resize(static_cast<size_t>(stride) * (h + 1));
+  for (int y = 0; y <= h; ++y) {
+    const float* row = image.data.data() + static_cast<size_t>(y < h ? y : h - 1) * w;
+    float* out = padded->data() + static_cast<size_t>(y) * stride;
+    std::copy(row, row + w, out);
+    out[w] = row[w - 1];
+  }
+  return ImageView{padded->data(), w, h};
+}
 
 class CpuExecutor {
  public:
@@ -40,10 +55,12 @@ class CpuExecutor {
     depth_.assign(n, 0);
 
     views_.resize(problem.sources.size());
+    padded_images_.resize(problem.sources.size());
     for (size_t j = 0; j < problem.sources.size(); ++j) {
       const PassSource& s = problem.sources[j];
       SourceView& v = views_[j];
       v.image = ImageView{s.image->data.data(), s.image->width, s.image->height};
+      v.padded_image = PadImage(*s.image, &padded_images_[j]);
       v.K = s.K;
       v.src_from_ref = s.src_from_ref;
       v.ref_from_src = s.ref_from_src;
@@ -156,6 +173,7 @@ class CpuExecutor {
   std::vector<Plane> anchor_planes_;
   std::vector<float> depth_;
   std::vector<SourceView> views_;
+  std::vector<std::vector<float>> padded_images_;
   PassContext ctx_;
 };
 

@@ -248,12 +248,58 @@ DVP_HD float PatchCostRecomputed(const PatchSampling& sampling, const RefPatch& 
 }
 
 #if DVP_STORE_REF_SAMPLES
+// SampleBilinear's four pixels of each of the n samples at (su, sv), all
+// inside the image, into a, b, c, d (BilinearMix's order); su and sv become
+// the fractions from the top left pixel. A `padded` image's rows are
+// width + 1 floats apart, each followed by a copy of its last pixel, and a
+// copy of the last row follows (PadImage, CPU backend): the copies stand in
+// for SampleBilinear's clamping, the same four values without a test.
+inline void GatherBilinearPixels(const ImageView& src, bool padded, int n, float* su, float* sv,
+                                 float* a, float* b, float* c, float* d) {
+  alignas(16) int top_left[kMaxPatchSamples];
+  const int stride = padded ? src.width + 1 : src.width;
+  if (padded) {
+    for (int k = 0; k < n; ++k) {
+      const int x0 = static_cast<int>(su[k]);
+      const int y0 = static_cast<int>(sv[k]);
+      top_left[k] = y0 * stride + x0;
+      su[k] -= static_cast<float>(x0);
+      sv[k] -= static_cast<float>(y0);
+    }
+    for (int k = 0; k < n; ++k) {  // the gathers, the one part left scalar
+      const float* p = src.data + top_left[k];
+      a[k] = p[0];
+      b[k] = p[1];
+      c[k] = p[stride];
+      d[k] = p[stride + 1];
+    }
+    return;
+  }
+  alignas(16) int right[kMaxPatchSamples], down[kMaxPatchSamples];
+  for (int k = 0; k < n; ++k) {
+    const int x0 = static_cast<int>(su[k]);
+    const int y0 = static_cast<int>(sv[k]);
+    top_left[k] = y0 * stride + x0;
+    right[k] = x0 + 1 < src.width ? 1 : 0;  // 0 on the last column or row
+    down[k] = y0 + 1 < src.height ? stride : 0;
+    su[k] -= static_cast<float>(x0);
+    sv[k] -= static_cast<float>(y0);
+  }
+  for (int k = 0; k < n; ++k) {
+    const float* p = src.data + top_left[k];
+    a[k] = p[0];
+    b[k] = p[right[k]];
+    c[k] = p[down[k]];
+    d[k] = p[down[k] + right[k]];
+  }
+}
+
 // PatchCost over stored samples: the same operations per sample as
 // ApplyHomography and SampleBilinear, in loops without early exits so that
 // the compiler vectorises them, and the same sums in the same order (the
 // padding adds zeros).
 inline float PatchCostOfSamples(const RefPatch& patch, const RefSamples& rs, const ImageView& src,
-                                const Homography& H) {
+                                bool padded, const Homography& H) {
   if (!patch.valid) return kMaxCost;
   // Whole groups: the compiler knows the loops need no remainder.
   const int n = rs.padded / kSampleLanes * kSampleLanes;
@@ -272,28 +318,9 @@ inline float PatchCostOfSamples(const RefPatch& patch, const RefSamples& rs, con
     sv[k] = y;
   }
   if (outside) return kMaxCost;
-  // SampleBilinear's pixels: the top left one's index and the steps to its
-  // right and lower neighbours (0 on the last column or row).
-  alignas(16) int top_left[kMaxPatchSamples], right[kMaxPatchSamples], down[kMaxPatchSamples];
-  for (int k = 0; k < n; ++k) {
-    const int x0 = static_cast<int>(su[k]);
-    const int y0 = static_cast<int>(sv[k]);
-    top_left[k] = y0 * src.width + x0;
-    right[k] = x0 + 1 < src.width ? 1 : 0;
-    down[k] = y0 + 1 < src.height ? src.width : 0;
-    su[k] -= static_cast<float>(x0);
-    sv[k] -= static_cast<float>(y0);
-  }
-  // The loads are gathers, the one part left scalar.
   alignas(16) float a[kMaxPatchSamples], b[kMaxPatchSamples], c[kMaxPatchSamples],
       d[kMaxPatchSamples];
-  for (int k = 0; k < n; ++k) {
-    const float* p = src.data + top_left[k];
-    a[k] = p[0];
-    b[k] = p[right[k]];
-    c[k] = p[down[k]];
-    d[k] = p[down[k] + right[k]];
-  }
+  GatherBilinearPixels(src, padded, n, su, sv, a, b, c, d);
   alignas(16) float ws[kMaxPatchSamples], wss[kMaxPatchSamples], wrs[kMaxPatchSamples];
   for (int k = 0; k < n; ++k) {
     const float s = BilinearMix(su[k], sv[k], a[k], b[k], c[k], d[k]);
@@ -313,10 +340,11 @@ inline float PatchCostOfSamples(const RefPatch& patch, const RefSamples& rs, con
 
 // 1 - NCC of the reference patch against the source image, warped by H.
 // Returns kMaxCost when the patch has no texture or leaves the source image.
+// `padded`: src has GatherBilinearPixels's padded layout (host only).
 DVP_HD float PatchCost(const PatchSampling& sampling, const RefPatch& patch, const ImageView& src,
-                       const Homography& H) {
+                       const Homography& H, bool padded = false) {
 #if DVP_STORE_REF_SAMPLES
-  return PatchCostOfSamples(patch, patch.samples, src, H);
+  return PatchCostOfSamples(patch, patch.samples, src, padded, H);
 #else
   return PatchCostRecomputed(sampling, patch, src, H);
 #endif

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 
+#include "colmap/mvs/dvp/kernel/matching_cost.h"
 #include "colmap/mvs/dvp/kernel/pixel_math.h"
 
 namespace colmap {
@@ -22,6 +23,10 @@ constexpr int kNumPropagationCandidates = 8;
 
 struct SourceView {
   ImageView image;
+  // The CPU backend's copy of `image` in the padded layout that its
+  // PatchCost samples without clamping (GatherBilinearPixels); data ==
+  // nullptr: none (the CUDA backend).
+  ImageView padded_image;
   Intrinsics K;
   Rigid src_from_ref;
   Rigid ref_from_src;
@@ -209,6 +214,19 @@ struct PassContext {
 };
 
 DVP_HD int PixelIndex(const PassContext& ctx, int x, int y) { return y * ctx.ref.width + x; }
+
+// PatchCost of a patch in source view `view`: on its padded copy where the
+// backend keeps one (the host; the GPU has none, and one inlined cost keeps
+// its stack frame as it was).
+DVP_HD float SourcePatchCost(const PatchSampling& sampling, const RefPatch& patch,
+                             const SourceView& view, const Homography& H) {
+#if DVP_STORE_REF_SAMPLES
+  if (view.padded_image.data != nullptr) {
+    return PatchCost(sampling, patch, view.padded_image, H, true);
+  }
+#endif
+  return PatchCost(sampling, patch, view.image, H);
+}
 
 // Whether a pixel takes the deformable cost: unreliable, with enough
 // anchors. The kernel decides by it and the progress line counts by it.

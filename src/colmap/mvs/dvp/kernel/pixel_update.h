@@ -97,7 +97,7 @@ DVP_HD float ViewCost(const PassContext& ctx, const PatchSet& ps, int j, const P
   float cost = kMaxCost;
   if (c > 0) {
     const Homography H = PlaneHomography(ctx.K, view.K, view.src_from_ref, plane.n, c);
-    cost = PatchCost(ps.sampling, ps.centre, view.image, H);
+    cost = SourcePatchCost(ps.sampling, ps.centre, view, H);
     if (ps.deformable) {
       float sum = 0;
       int num = 0;
@@ -107,7 +107,7 @@ DVP_HD float ViewCost(const PassContext& ctx, const PatchSet& ps, int j, const P
             !PatchInsideSource(ps.anchors[a], view.image, H)) {
           continue;
         }
-        sum += PatchCost(ps.sampling, ps.anchors[a], view.image, H);
+        sum += SourcePatchCost(ps.sampling, ps.anchors[a], view, H);
         ++num;
       }
       if (num > 0) cost = p.lambda * cost + (1.0f - p.lambda) * sum / num;
