@@ -214,6 +214,51 @@ DVP_HD bool MayHoldReliable(const PassContext& ctx, int x0, int y0, int x1, int 
              counts[(y1 + 1) * stride + x0] + counts[y0 * stride + x0] > 0;
 }
 
+// The range of cos and sin over the angles within half_width of theta.
+struct SectorBounds {
+  float cos_lo, cos_hi, sin_lo, sin_hi;
+};
+
+DVP_HD SectorBounds MakeSectorBounds(float theta, float half_width) {
+  const float a = theta - half_width, b = theta + half_width;
+  SectorBounds s;
+  s.cos_lo = fminf(cosf(a), cosf(b));
+  s.cos_hi = fmaxf(cosf(a), cosf(b));
+  s.sin_lo = fminf(sinf(a), sinf(b));
+  s.sin_hi = fmaxf(sinf(a), sinf(b));
+  // An axis inside the sector: cos or sin takes its extreme there.
+  for (int m = -1; m <= 5; ++m) {
+    const float axis = m * (0.5f * kPi);
+    if (axis < a || axis > b) continue;
+    switch ((m + 4) % 4) {
+      case 0: s.cos_hi = 1.0f; break;
+      case 1: s.sin_hi = 1.0f; break;
+      case 2: s.cos_lo = -1.0f; break;
+      default: s.sin_lo = -1.0f; break;
+    }
+  }
+  return s;
+}
+
+// Whether any try of the anchor search around (x, y) at `radius` in a
+// sector with these bounds may find a reliable pixel: a try lands within
+// 0.75 to 1.25 times the radius, inside the sector, and scans k pixels
+// around (SearchAnchors). A pixel of margin covers the rounding of the
+// tries' angles and cosines.
+DVP_HD bool SectorMayHoldReliable(const PassContext& ctx, int x, int y, const SectorBounds& s,
+                                  float radius, int k) {
+  const float r0 = 0.75f * radius, r1 = 1.25f * radius;
+  const float x_lo = x + fminf(r0 * s.cos_lo, r1 * s.cos_lo);
+  const float x_hi = x + fmaxf(r0 * s.cos_hi, r1 * s.cos_hi);
+  const float y_lo = y + fminf(r0 * s.sin_lo, r1 * s.sin_lo);
+  const float y_hi = y + fmaxf(r0 * s.sin_hi, r1 * s.sin_hi);
+  const int margin = k + 1;
+  return MayHoldReliable(ctx, static_cast<int>(floorf(x_lo)) - margin,
+                         static_cast<int>(floorf(y_lo)) - margin,
+                         static_cast<int>(ceilf(x_hi)) + margin,
+                         static_cast<int>(ceilf(y_hi)) + margin);
+}
+
 // Anchor search for an unreliable pixel: in each of 8 sectors around p,
 // walk outwards (radii 2, 4, 8, 16, 32, then +25 px) and take, at the first
 // radius that has any, the reliable pixel of lowest cost among a few jittered
@@ -249,6 +294,11 @@ DVP_HD void SearchAnchors(const PassContext& ctx, int x, int y) {
   int num = 0;
   for (int k = 0; k < kNumAnchors; ++k) {
     const float theta0 = rotation + k * kSector;
+    // With reliable counts, steps whose sector holds no reliable pixel are
+    // passed over whole (their draws skipped): far from any reliable pixel,
+    // the trigonometry of every try was most of the search.
+    const bool bounded = ctx.state.reliable_counts != nullptr;
+    const SectorBounds bounds = bounded ? MakeSectorBounds(theta0, 0.5f * kSector) : SectorBounds();
     int best_x = -1, best_y = -1;
     float best_cost = 1e30f;
     // The nearest reliable pixel of any area, for anchor_area_fallback.
@@ -258,6 +308,11 @@ DVP_HD void SearchAnchors(const PassContext& ctx, int x, int y) {
     for (int step = 0;; ++step) {
       const float radius = step < 5 ? static_cast<float>(2 << step) : 32.0f + 25.0f * (step - 4);
       if (radius > p.anchor_max_radius) break;
+      const int reach = radius < 8 ? 1 : (radius < 32 ? 2 : 3);
+      if (bounded && !SectorMayHoldReliable(ctx, x, y, bounds, radius, reach)) {
+        rng.Skip(2 * p.anchor_tries);
+        continue;  // nothing found: any_done and the search go on unchanged
+      }
       for (int t = 0; t < p.anchor_tries; ++t) {
         const float theta = theta0 + kSector * (rng.Uniform() - 0.5f);
         const float r = radius * (0.75f + 0.5f * rng.Uniform());
@@ -266,10 +321,9 @@ DVP_HD void SearchAnchors(const PassContext& ctx, int x, int y) {
         // A try that lands on an unreliable pixel looks for reliable ones
         // around it (as APD replaces it by the nearest reliable pixel): thin
         // reliable structures such as creases and seams are hit that way.
-        const int k = radius < 8 ? 1 : (radius < 32 ? 2 : 3);
-        if (!MayHoldReliable(ctx, tx - k, ty - k, tx + k, ty + k)) continue;
-        for (int dy = -k; dy <= k; ++dy) {
-          for (int dx = -k; dx <= k; ++dx) {
+        if (!MayHoldReliable(ctx, tx - reach, ty - reach, tx + reach, ty + reach)) continue;
+        for (int dy = -reach; dy <= reach; ++dy) {
+          for (int dx = -reach; dx <= reach; ++dx) {
             const int ax = tx + dx, ay = ty + dy;
             if (!InImage(ctx, ax, ay) || (ax == x && ay == y)) continue;
             const int a = PixelIndex(ctx, ax, ay);

@@ -251,8 +251,29 @@ TEST(SearchAnchors, AreaFallbackGivesAnchorsWhereTheOwnAreaHasNone) {
   }
 }
 
-// The reliable counts only let the search skip windows without a reliable
-// pixel: with and without them, every pixel gets the same anchors.
+// Every angle of a sector has its cosine and sine inside the sector's
+// bounds, whichever axes the sector straddles.
+TEST(MakeSectorBounds, HoldsEveryAngleOfTheSector) {
+  Rng rng = Rng::ForPixel(1, 2, 3);
+  const float half = 0.5f * 0.785398163f;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const float theta = 8 * 0.785398163f * rng.Uniform();
+    const SectorBounds b = MakeSectorBounds(theta, half);
+    for (int i = 0; i <= 20; ++i) {
+      const float a = theta - half + 2 * half * i / 20.0f;
+      ASSERT_GE(cosf(a), b.cos_lo - 1e-6f) << theta;
+      ASSERT_LE(cosf(a), b.cos_hi + 1e-6f) << theta;
+      ASSERT_GE(sinf(a), b.sin_lo - 1e-6f) << theta;
+      ASSERT_LE(sinf(a), b.sin_hi + 1e-6f) << theta;
+    }
+    // Tight: the bounds are reached (up to the sampling of the angles).
+    ASSERT_LT(b.cos_hi - b.cos_lo, 0.77f) << theta;
+  }
+}
+
+// The reliable counts only let the search skip windows and whole sector
+// steps without a reliable pixel: with and without them, every pixel gets
+// the same anchors.
 TEST(SearchAnchors, ReliableCountsChangeNoAnchor) {
   TexturedPlane plane;
   HostContext hc(96, 72, plane);

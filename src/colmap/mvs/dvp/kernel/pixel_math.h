@@ -247,6 +247,8 @@ struct Rng {
   DVP_HD uint32_t NextU32() { return MixBits(key ^ MixBits(counter++ * 0xC2B2AE35U + 0x27d4eb2fU)); }
   // Uniform in [0, 1).
   DVP_HD float Uniform() { return (NextU32() >> 8) * (1.0f / 16777216.0f); }
+  // Moves on as n draws would, without computing them.
+  DVP_HD void Skip(uint32_t n) { counter += n; }
 };
 
 // A uniformly random unit vector.
