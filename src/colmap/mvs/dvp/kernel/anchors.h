@@ -30,7 +30,31 @@ DVP_HD float RegularViewCost(const PassContext& ctx, const PatchSampling& sampli
   if (!(c > 0)) return kMaxCost;
   const SourceView& view = ctx.views[j];
   const Homography H = PlaneHomography(ctx.K, view.K, view.src_from_ref, plane.n, c);
-  return PatchCost(sampling, patch, view.image, H);
+  return SourcePatchCost(sampling, patch, view, H);
+}
+
+// The mean cost over the views of `mask` of the plane at depth `depth`
+// with `plane`'s normal, the cost curve's value there.
+DVP_HD float SweepCost(const PassContext& ctx, const PatchSampling& sampling,
+                       const RefPatch& patch, uint32_t mask, const Plane& plane, float depth,
+                       float u, float v) {
+  Plane h = plane;
+  h.depth = depth;
+  float sum = 0;
+  int num = 0;
+  for (int j = 0; j < ctx.num_views; ++j) {
+    if (!((mask >> j) & 1u)) continue;
+    sum += RegularViewCost(ctx, sampling, patch, j, h, u, v);
+    ++num;
+  }
+  return num > 0 ? sum / num : kMaxCost;
+}
+
+// Sample i of a sweep of n visited from the middle outwards, where the
+// curve's first lower cost, which decides an unreliable pixel, is likeliest.
+DVP_HD int SweepOrder(int i, int n) {
+  const int mid = (n - 1) / 2;
+  return (i & 1) ? mid + (i + 1) / 2 : mid - i / 2;
 }
 
 // APD-style reliability: sweep the depth along the epipolar line of the
@@ -39,6 +63,9 @@ DVP_HD float RegularViewCost(const PassContext& ctx, const PatchSampling& sampli
 // minimum at the current depth: a low cost there, and every hypothesis at
 // least 6 px away costs clearly more. Textureless pixels have flat curves
 // (or no valid patch at all) and come out unreliable.
+// The verdict needs no sample between the centre and 6 px, and none after
+// the first far sample within the margin of the centre's cost (the lowest
+// far cost only falls): those are not evaluated.
 DVP_HD bool ClassifyReliable(const PassContext& ctx, int x, int y) {
   const PixelOffset idx = PixelIndex(ctx, x, y);
   const KernelParams& p = ctx.params;
@@ -72,31 +99,32 @@ DVP_HD bool ClassifyReliable(const PassContext& ctx, int x, int y) {
   const SourceView& sv = ctx.views[sweep_view];
   const EpipolarRay e = MakeEpipolarRay(ctx.K, sv.K, sv.src_from_ref, u, v);
 
-  float centre_cost = kMaxCost;
-  float far_min = kMaxCost;
   const int n = p.reliability_samples < 3 ? 3 : p.reliability_samples;
+  auto shift_of = [&](int s) {
+    return -p.reliability_range + 2.0f * p.reliability_range * s / (n - 1);
+  };
+  float centre_cost = kMaxCost;
   for (int s = 0; s < n; ++s) {
-    const float shift = -p.reliability_range + 2.0f * p.reliability_range * s / (n - 1);
-    const bool centre = fabsf(shift) < 1e-3f;
-    const float depth = centre ? plane.depth : EpipolarShiftDepth(e, plane.depth, shift);
-    if (!(depth > 0)) continue;
-    Plane h = plane;
-    h.depth = depth;
-    float sum = 0;
-    int num = 0;
-    for (int j = 0; j < ctx.num_views; ++j) {
-      if (!((mask >> j) & 1u)) continue;
-      sum += RegularViewCost(ctx, sampling, patch, j, h, u, v);
-      ++num;
-    }
-    const float cost = num > 0 ? sum / num : kMaxCost;
-    if (centre) {
-      centre_cost = cost;
-    } else if (fabsf(shift) >= 6.0f && cost < far_min) {
-      far_min = cost;
+    if (fabsf(shift_of(s)) < 1e-3f) {
+      centre_cost = SweepCost(ctx, sampling, patch, mask, plane, plane.depth, u, v);
+      break;
     }
   }
-  return centre_cost <= p.reliable_max_cost && far_min - centre_cost >= p.reliable_margin;
+  if (!(centre_cost <= p.reliable_max_cost)) return false;
+  float far_min = kMaxCost;
+  if (!(far_min - centre_cost >= p.reliable_margin)) return false;
+  for (int i = 0; i < n; ++i) {
+    const float shift = shift_of(SweepOrder(i, n));
+    if (!(fabsf(shift) >= 6.0f)) continue;
+    const float depth = EpipolarShiftDepth(e, plane.depth, shift);
+    if (!(depth > 0)) continue;
+    const float cost = SweepCost(ctx, sampling, patch, mask, plane, depth, u, v);
+    if (cost < far_min) {
+      far_min = cost;
+      if (!(far_min - centre_cost >= p.reliable_margin)) return false;
+    }
+  }
+  return true;
 }
 
 // Least-squares plane through the anchors' current 3D points. A 3D plane is
@@ -171,6 +199,66 @@ DVP_HD bool FitAnchorPlaneRobust(const Intrinsics& K, const float* us, const flo
   return FitInverseDepthPlane(K, iu, iv, id, m, u, v, plane);
 }
 
+// Whether the window [x0, x1] x [y0, y1] may hold a reliable pixel: false
+// only when the reliable counts say it holds none inside the image.
+DVP_HD bool MayHoldReliable(const PassContext& ctx, int x0, int y0, int x1, int y1) {
+  const int32_t* counts = ctx.state.reliable_counts;
+  if (counts == nullptr) return true;
+  x0 = x0 < 0 ? 0 : x0;
+  y0 = y0 < 0 ? 0 : y0;
+  x1 = x1 >= ctx.ref.width ? ctx.ref.width - 1 : x1;
+  y1 = y1 >= ctx.ref.height ? ctx.ref.height - 1 : y1;
+  if (x0 > x1 || y0 > y1) return false;
+  const int stride = ctx.ref.width + 1;
+  return counts[(y1 + 1) * stride + x1 + 1] - counts[y0 * stride + x1 + 1] -
+             counts[(y1 + 1) * stride + x0] + counts[y0 * stride + x0] > 0;
+}
+
+// The range of cos and sin over the angles within half_width of theta.
+struct SectorBounds {
+  float cos_lo, cos_hi, sin_lo, sin_hi;
+};
+
+DVP_HD SectorBounds MakeSectorBounds(float theta, float half_width) {
+  const float a = theta - half_width, b = theta + half_width;
+  SectorBounds s;
+  s.cos_lo = fminf(cosf(a), cosf(b));
+  s.cos_hi = fmaxf(cosf(a), cosf(b));
+  s.sin_lo = fminf(sinf(a), sinf(b));
+  s.sin_hi = fmaxf(sinf(a), sinf(b));
+  // An axis inside the sector: cos or sin takes its extreme there.
+  for (int m = -1; m <= 5; ++m) {
+    const float axis = m * (0.5f * kPi);
+    if (axis < a || axis > b) continue;
+    switch ((m + 4) % 4) {
+      case 0: s.cos_hi = 1.0f; break;
+      case 1: s.sin_hi = 1.0f; break;
+      case 2: s.cos_lo = -1.0f; break;
+      default: s.sin_lo = -1.0f; break;
+    }
+  }
+  return s;
+}
+
+// Whether any try of the anchor search around (x, y) at `radius` in a
+// sector with these bounds may find a reliable pixel: a try lands within
+// 0.75 to 1.25 times the radius, inside the sector, and scans k pixels
+// around (SearchAnchors). A pixel of margin covers the rounding of the
+// tries' angles and cosines.
+DVP_HD bool SectorMayHoldReliable(const PassContext& ctx, int x, int y, const SectorBounds& s,
+                                  float radius, int k) {
+  const float r0 = 0.75f * radius, r1 = 1.25f * radius;
+  const float x_lo = x + fminf(r0 * s.cos_lo, r1 * s.cos_lo);
+  const float x_hi = x + fmaxf(r0 * s.cos_hi, r1 * s.cos_hi);
+  const float y_lo = y + fminf(r0 * s.sin_lo, r1 * s.sin_lo);
+  const float y_hi = y + fmaxf(r0 * s.sin_hi, r1 * s.sin_hi);
+  const int margin = k + 1;
+  return MayHoldReliable(ctx, static_cast<int>(floorf(x_lo)) - margin,
+                         static_cast<int>(floorf(y_lo)) - margin,
+                         static_cast<int>(ceilf(x_hi)) + margin,
+                         static_cast<int>(ceilf(y_hi)) + margin);
+}
+
 // Anchor search for an unreliable pixel: in each of 8 sectors around p,
 // walk outwards (radii 2, 4, 8, 16, 32, then +25 px) and take, at the first
 // radius that has any, the reliable pixel of lowest cost among a few jittered
@@ -206,6 +294,11 @@ DVP_HD void SearchAnchors(const PassContext& ctx, int x, int y) {
   int num = 0;
   for (int k = 0; k < kNumAnchors; ++k) {
     const float theta0 = rotation + k * kSector;
+    // With reliable counts, steps whose sector holds no reliable pixel are
+    // passed over whole (their draws skipped): far from any reliable pixel,
+    // the trigonometry of every try was most of the search.
+    const bool bounded = ctx.state.reliable_counts != nullptr;
+    const SectorBounds bounds = bounded ? MakeSectorBounds(theta0, 0.5f * kSector) : SectorBounds();
     int best_x = -1, best_y = -1;
     float best_cost = 1e30f;
     // The nearest reliable pixel of any area, for anchor_area_fallback.
@@ -215,6 +308,11 @@ DVP_HD void SearchAnchors(const PassContext& ctx, int x, int y) {
     for (int step = 0;; ++step) {
       const float radius = step < 5 ? static_cast<float>(2 << step) : 32.0f + 25.0f * (step - 4);
       if (radius > p.anchor_max_radius) break;
+      const int reach = radius < 8 ? 1 : (radius < 32 ? 2 : 3);
+      if (bounded && !SectorMayHoldReliable(ctx, x, y, bounds, radius, reach)) {
+        rng.Skip(2 * p.anchor_tries);
+        continue;  // nothing found: any_done and the search go on unchanged
+      }
       for (int t = 0; t < p.anchor_tries; ++t) {
         const float theta = theta0 + kSector * (rng.Uniform() - 0.5f);
         const float r = radius * (0.75f + 0.5f * rng.Uniform());
@@ -223,9 +321,9 @@ DVP_HD void SearchAnchors(const PassContext& ctx, int x, int y) {
         // A try that lands on an unreliable pixel looks for reliable ones
         // around it (as APD replaces it by the nearest reliable pixel): thin
         // reliable structures such as creases and seams are hit that way.
-        const int k = radius < 8 ? 1 : (radius < 32 ? 2 : 3);
-        for (int dy = -k; dy <= k; ++dy) {
-          for (int dx = -k; dx <= k; ++dx) {
+        if (!MayHoldReliable(ctx, tx - reach, ty - reach, tx + reach, ty + reach)) continue;
+        for (int dy = -reach; dy <= reach; ++dy) {
+          for (int dx = -reach; dx <= reach; ++dx) {
             const int ax = tx + dx, ay = ty + dy;
             if (!InImage(ctx, ax, ay) || (ax == x && ay == y)) continue;
             const PixelOffset a = PixelIndex(ctx, ax, ay);

@@ -2,6 +2,7 @@
 // The CPU backend: the pass schedule as OpenMP loops over the shared
 // per-pixel code. It is the fallback for machines without CUDA and the
 // reference the CUDA backend is compared with.
+#include <algorithm>
 #include <stdexcept>
 
 #include "colmap/mvs/dvp/kernel/backend.h"
@@ -16,6 +17,20 @@ namespace colmap {
 namespace mvs {
 namespace dvp {
 namespace {
+
+// A copy of `image` with its last column and row replicated once, the
+// layout PatchCostOfSamples samples without clamping (GatherBilinearPixels).
+ImageView PadImage(const HostImage& image, std::vector<float>* padded) {
+  const int w = image.width, h = image.height, stride = w + 1;
+  padded->resize(static_cast<size_t>(stride) * (h + 1));
+  for (int y = 0; y <= h; ++y) {
+    const float* row = image.data.data() + static_cast<size_t>(y < h ? y : h - 1) * w;
+    float* out = padded->data() + static_cast<size_t>(y) * stride;
+    std::copy(row, row + w, out);
+    out[w] = row[w - 1];
+  }
+  return ImageView{padded->data(), w, h};
+}
 
 class CpuExecutor {
  public:
@@ -40,10 +55,12 @@ class CpuExecutor {
     depth_.assign(n, 0);
 
     views_.resize(problem.sources.size());
+    padded_images_.resize(problem.sources.size());
     for (size_t j = 0; j < problem.sources.size(); ++j) {
       const PassSource& s = problem.sources[j];
       SourceView& v = views_[j];
       v.image = ImageView{s.image->data.data(), s.image->width, s.image->height};
+      v.padded_image = PadImage(*s.image, &padded_images_[j]);
       v.K = s.K;
       v.src_from_ref = s.src_from_ref;
       v.ref_from_src = s.ref_from_src;
@@ -93,6 +110,7 @@ class CpuExecutor {
   }
   void SearchAnchors(const KernelParams& params) {
     ctx_.params = params;
+    CountReliable();
     ForAllPixels([&](int x, int y) { dvp::SearchAnchors(ctx_, x, y); });
   }
   void Update(const KernelParams& params) {
@@ -128,18 +146,34 @@ class CpuExecutor {
     }
   }
 
+  // The summed-area table of the reliable flags that Classify wrote.
+  void CountReliable() {
+    const int stride = width_ + 1;
+    reliable_counts_.assign(static_cast<size_t>(stride) * (height_ + 1), 0);
+    for (int y = 0; y < height_; ++y) {
+      int32_t row = 0;
+      for (int x = 0; x < width_; ++x) {
+        row += reliable_[PixelIndex(ctx_, x, y)];
+        reliable_counts_[(y + 1) * stride + x + 1] = reliable_counts_[y * stride + x + 1] + row;
+      }
+    }
+    ctx_.state.reliable_counts = reliable_counts_.data();
+  }
+
   int num_threads_;
   int width_ = 0, height_ = 0;
   std::vector<Plane> planes_;
   std::vector<float> costs_;
   std::vector<uint32_t> masks_;
   std::vector<uint8_t> reliable_;
+  std::vector<int32_t> reliable_counts_;
   std::vector<int16_t> anchors_;
   std::vector<uint32_t> anchor_masks_;
   std::vector<uint8_t> num_anchors_;
   std::vector<Plane> anchor_planes_;
   std::vector<float> depth_;
   std::vector<SourceView> views_;
+  std::vector<std::vector<float>> padded_images_;
   PassContext ctx_;
 };
 

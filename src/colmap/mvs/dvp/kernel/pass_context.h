@@ -7,6 +7,7 @@
 
 #include <cstdint>
 
+#include "colmap/mvs/dvp/kernel/matching_cost.h"
 #include "colmap/mvs/dvp/kernel/pixel_math.h"
 
 namespace colmap {
@@ -22,6 +23,10 @@ constexpr int kNumPropagationCandidates = 8;
 
 struct SourceView {
   ImageView image;
+  // The CPU backend's copy of `image` in the padded layout that its
+  // PatchCost samples without clamping (GatherBilinearPixels); data ==
+  // nullptr: none (the CUDA backend).
+  ImageView padded_image;
   Intrinsics K;
   Rigid src_from_ref;
   Rigid ref_from_src;
@@ -37,6 +42,11 @@ struct PixelState {
   // Views with a positive view-selection weight at the last update.
   uint32_t* view_masks = nullptr;
   uint8_t* reliable = nullptr;
+  // Summed-area table of `reliable`, (width + 1) x (height + 1) entries:
+  // entry (x, y) counts the reliable pixels above and left of pixel (x, y).
+  // It lets the anchor search skip windows without a reliable pixel;
+  // nullptr: none, every window is scanned (the CUDA backend).
+  const int32_t* reliable_counts = nullptr;
   // kNumAnchors (x, y) pairs per pixel, and how many are set. int16, to
   // keep the update's memory traffic low: sides up to kMaxAnchorCoordinate.
   int16_t* anchors = nullptr;
@@ -216,6 +226,19 @@ DVP_HD PixelOffset AnchorMasksOffset(PixelOffset idx) { return kNumAnchors * idx
 // Anchor positions are int16 (PixelState::anchors): a reference image's
 // sides must not pass this.
 constexpr int kMaxAnchorCoordinate = 32767;
+
+// PatchCost of a patch in source view `view`: on its padded copy where the
+// backend keeps one (the host; the GPU has none, and one inlined cost keeps
+// its stack frame as it was).
+DVP_HD float SourcePatchCost(const PatchSampling& sampling, const RefPatch& patch,
+                             const SourceView& view, const Homography& H) {
+#if DVP_STORE_REF_SAMPLES
+  if (view.padded_image.data != nullptr) {
+    return PatchCost(sampling, patch, view.padded_image, H, true);
+  }
+#endif
+  return PatchCost(sampling, patch, view.image, H);
+}
 
 // Whether a pixel takes the deformable cost: unreliable, with enough
 // anchors. The kernel decides by it and the progress line counts by it.
