@@ -7,9 +7,12 @@ if(NOT DEFINED CMAKE_CUDA_COMPILER AND EXISTS "/usr/local/cuda/bin/nvcc")
 endif()
 
 # Current NVIDIA GPUs as machine code (Turing to Blackwell; sm_89 runs the
-# sm_86 code), plus PTX of the newest for cards that come later. An empty
-# fused cloud on a new card (COLMAP #3514, #4090) is what a missing
-# architecture looks like. Narrow it for fast local builds, e.g. -DDVP_CUDA_ARCHITECTURES=90.
+# sm_86 code), plus PTX of the newest for cards that come later. Narrow it for
+# fast local builds, e.g. -DDVP_CUDA_ARCHITECTURES=90. Stock 3.10's empty
+# fused clouds on Blackwell (COLMAP #3514, #4090) came from its kernels taking
+# GpuMat by value (fixed upstream in #4161; ours take trivially copyable
+# structs, asserted in backend_cuda.cu) and an NVCC bug in native sm_100+
+# code (#4213), which stock as built here still has; untested on such a card.
 set(DVP_CUDA_ARCHITECTURES
     "75-real;80-real;86-real;90-real;100-real;120-real;120-virtual"
     CACHE STRING "CUDA architectures for COLMAP and colmap-dvp")

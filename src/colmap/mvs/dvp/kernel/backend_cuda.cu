@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "colmap/mvs/dvp/kernel/backend.h"
 #include "colmap/mvs/dvp/kernel/pass_schedule.h"
@@ -15,6 +16,15 @@ namespace colmap {
 namespace mvs {
 namespace dvp {
 namespace {
+
+// Kernels take these by value, and a kernel argument is copied to the device
+// byte for byte: one with a non-trivial member (COLMAP 3.10's GpuMat holds a
+// shared_ptr) is undefined behaviour, which upstream blamed for empty maps on
+// Blackwell cards (COLMAP #4161).
+static_assert(std::is_trivially_copyable<PassContext>::value,
+              "PassContext is a kernel argument: keep it trivially copyable");
+static_assert(std::is_trivially_copyable<SourceView>::value,
+              "SourceView is copied to the device: keep it trivially copyable");
 
 // The errors that say what became of the device, by what the controller
 // advises for them; other errors (an invalid argument: a bug) are plain.
