@@ -43,6 +43,9 @@ REPO_ROOT = Path(__file__).resolve().parent.parent
 PRESET_DIR = Path(__file__).resolve().parent / "presets"
 KINDS = ("stock", "dvp", "openmvs")
 PRIOR_PREFIX = "--DvpPriors."
+# A method's flags of stock stereo_fusion go to its fusion, not its kernel:
+# fusion settings are the user's to choose, for stock and DVP alike.
+FUSION_PREFIX = "--StereoFusion."
 NAME_PATTERN = re.compile(r"^[A-Za-z0-9_.-]+$")
 WORKSPACE_MARKER = ".dvp_benchmark_workspace"
 RESULT_FILE = "result.json"
@@ -82,6 +85,7 @@ class Method:
         # openmvs: the runner's flags given ({"repeats": 5, ...}); the
         # others are unset until run (defaults of the runner).
         self.options = options or {}
+        self.fusion_flags = []            # --StereoFusion.* argv tokens
 
     def __repr__(self):
         return "Method(%r, %r, priors=%r, kernel=%r)" % (
@@ -143,7 +147,7 @@ def parse_method_spec(spec, source="--method"):
 
     run_priors = kind == "dvp"
     input_type = None
-    prior_flags, kernel_flags = [], []
+    prior_flags, kernel_flags, fusion_flags = [], [], []
     geom_off = False
     for group in group_flags(tokens[1:], source):
         name_part = flag_name(group)
@@ -165,12 +169,16 @@ def parse_method_spec(spec, source="--method"):
                     "%s: %s is a DVP prior flag; stock COLMAP has no priors"
                     % (source, name_part))
             prior_flags.extend(group)
+        elif name_part.startswith(FUSION_PREFIX):
+            fusion_flags.extend(group)
         else:
             kernel_flags.extend(group)
     if input_type is None and geom_off:
         input_type = "photometric"
-    return Method(name, kind, prior_flags, kernel_flags, run_priors,
-                  input_type, source)
+    method = Method(name, kind, prior_flags, kernel_flags, run_priors,
+                    input_type, source)
+    method.fusion_flags = fusion_flags
+    return method
 
 
 def parse_openmvs_flags(name, tokens, source):
@@ -786,6 +794,7 @@ def run_method(method, args, colmap, scene, output, openmvs=None):
               "--output_path", workspace / "fused.ply"]
     if args.max_image_size is not None:
         fusion += ["--StereoFusion.max_image_size", str(args.max_image_size)]
+    fusion += method.fusion_flags
     result["commands"].append([str(c) for c in fusion])
     returncode, seconds = run_logged(fusion, logs / "fusion.log",
                                      args.dry_run)
@@ -1075,6 +1084,8 @@ def method_definition(method, args):
     if method.kind == "openmvs":
         # Only here, so that stock and dvp results of earlier runs resume.
         definition["openmvs"] = openmvs_settings(method, args)
+    if method.fusion_flags:
+        definition["fusion_flags"] = method.fusion_flags  # likewise
     return definition
 
 

@@ -39,6 +39,13 @@ class MethodSpecTest(unittest.TestCase):
                          ["--DvpPatchMatchStereo.use_anchors", "0"])
         self.assertTrue(method.run_priors)
 
+    def test_fusion_flags_go_to_fusion(self):
+        method = rb.parse_method_spec(
+            "d=dvp --StereoFusion.min_num_pixels 2 --DvpPatchMatchStereo.seed 1")
+        self.assertEqual(method.fusion_flags, ["--StereoFusion.min_num_pixels", "2"])
+        self.assertEqual(method.kernel_flags, ["--DvpPatchMatchStereo.seed", "1"])
+        self.assertEqual(rb.parse_method_spec("s=stock").fusion_flags, [])
+
     def test_kind_with_name_and_runner_flags(self):
         method = rb.parse_method_spec(
             "dvp:fast --no_priors --input_type photometric "
@@ -246,6 +253,18 @@ class WholeRunTest(unittest.TestCase):
                             str(self.output), "--colmap", str(self.colmap),
                             "--evaluate", str(self.evaluate)] + list(extra))
         return code, out.getvalue(), err.getvalue()
+
+    def test_a_method_fuses_with_its_own_fusion_flags(self):
+        code, _, err = self.run_main(
+            "--method", "s=stock --StereoFusion.min_num_pixels 2")
+        self.assertEqual(code, 0, err)
+        calls = (self.colmap.parent / "calls.txt").read_text().splitlines()
+        self.assertNotIn("min_num_pixels", calls[0])
+        self.assertTrue(calls[1].startswith("stereo_fusion"))
+        self.assertIn("--StereoFusion.min_num_pixels 2", calls[1])
+        result = json.loads((self.output / "s" / "result.json").read_text())
+        self.assertEqual(result["definition"]["fusion_flags"],
+                         ["--StereoFusion.min_num_pixels", "2"])
 
     def test_stock_runs_and_dvp_is_not_available(self):
         code, out, err = self.run_main(
