@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "colmap/mvs/dvp/kernel/backend.h"
+#include "colmap/mvs/dvp/kernel/device_memory.h"
 #include "colmap/mvs/dvp/kernel/pass_schedule.h"
 #include "colmap/mvs/dvp/kernel/pixel_update.h"
 
@@ -144,6 +145,9 @@ __global__ void FilterKernel(PassContext ctx, float* depth) {
 class CudaExecutor {
  public:
   explicit CudaExecutor(const PassProblem& problem) {
+    size_t free_bytes = 0, total_bytes = 0;
+    Check(cudaMemGetInfo(&free_bytes, &total_bytes), "cudaMemGetInfo");
+    CheckPassFits(PassDeviceBytes(problem), free_bytes);
     const HostImage& ref = *problem.ref_image;
     width_ = ref.width;
     height_ = ref.height;

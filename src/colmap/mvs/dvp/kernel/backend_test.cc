@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "colmap/mvs/dvp/kernel/backend.h"
+#include "colmap/mvs/dvp/kernel/device_memory.h"
 #include "colmap/mvs/dvp/kernel/test_scene.h"
 
 namespace colmap {
@@ -131,6 +132,8 @@ TEST(CudaBackend, AgreesWithTheCpuBackend) {
   // The memory accounting: every per-pixel buffer is counted (a plane alone
   // is 16 bytes a pixel), and the CPU backend uses none.
   EXPECT_GT(gpu.device_bytes, 16 * gpu.planes.size());
+  // The estimate the backend checks against free memory is what it took.
+  EXPECT_EQ(gpu.device_bytes, PassDeviceBytes(scene.problem));
   EXPECT_EQ(cpu.device_bytes, 0u);
   const std::string description = CreateCudaBackend(0)->Describe();
   std::printf("%s\n", description.c_str());
