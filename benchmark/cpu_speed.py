@@ -37,6 +37,9 @@ import sys
 import time
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import run_benchmark as rb  # noqa: E402
+
 REPO_ROOT = Path(__file__).resolve().parent.parent
 
 SCENES = {
@@ -77,22 +80,6 @@ def render_scene(make_scene, name, scenes_dir):
     subprocess.run([str(c) for c in command], check=True,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     return scene
-
-
-def prepare_workspace(scene, workspace):
-    """A fresh copy: images, sparse, stereo/*.cfg, mono_depth."""
-    if workspace.exists():
-        shutil.rmtree(workspace)
-    workspace.mkdir(parents=True)
-    shutil.copytree(scene / "images", workspace / "images")
-    shutil.copytree(scene / "sparse", workspace / "sparse")
-    stereo = workspace / "stereo"
-    for folder in ("depth_maps", "normal_maps", "consistency_graphs"):
-        (stereo / folder).mkdir(parents=True)
-    for config in sorted((scene / "stereo").glob("*.cfg")):
-        shutil.copy2(config, stereo / config.name)
-    if (scene / "mono_depth").is_dir():
-        shutil.copytree(scene / "mono_depth", workspace / "mono_depth")
 
 
 def step_commands(colmap, workspace, threads, kernel_flags):
@@ -260,7 +247,7 @@ def main(argv=None):
             workspace = args.output / "runs" / name / "ws"
             logs = args.output / "runs" / name / ("logs%d" % repeat)
             logs.mkdir(parents=True, exist_ok=True)
-            prepare_workspace(scene, workspace)
+            rb.prepare_workspace(scene, workspace)
             commands = step_commands(colmap, workspace, args.threads,
                                      args.kernel_flag)
             if repeat == 0 and "kernel" in steps:

@@ -635,6 +635,13 @@ def link_or_copy(source, target):
         shutil.copy2(source, target)
 
 
+def not_available(result, message):
+    """Marks a method that cannot run on this machine, in one line."""
+    result.update(status="not available", message=message)
+    print("  not available: " + message, flush=True)
+    return result
+
+
 def run_openmvs_method(method, args, openmvs, scene, workspace, result):
     """OpenMVS `repeats` times on the method's workspace, each cloud scored;
     the headline is the run with the median F1 (OpenMVS is not
@@ -645,10 +652,8 @@ def run_openmvs_method(method, args, openmvs, scene, workspace, result):
                   depth_maps="none: OpenMVS writes no COLMAP depth maps, so "
                   "the depth-map metrics are n/a")
     if openmvs is None or openmvs.error:
-        message = openmvs.error if openmvs else "OpenMVS not probed"
-        result.update(status="not available", message=message)
-        print("  not available: " + message, flush=True)
-        return result
+        return not_available(result, openmvs.error if openmvs else
+                             "OpenMVS not probed")
     if not args.dry_run:
         prepare_workspace(scene, workspace)
     logs = workspace / "logs"
@@ -754,16 +759,11 @@ def run_method(method, args, colmap, scene, output, openmvs=None):
         (["dvp_prior_extractor"] if method.run_priors else []) +
         ["dvp_patch_match_stereo"])
     if colmap.error:
-        result.update(status="not available", message=colmap.error)
-        print("  not available: " + colmap.error, flush=True)
-        return result
+        return not_available(result, colmap.error)
     missing = [c for c in needed + ["stereo_fusion"] if not colmap.has(c)]
     if missing:
-        message = "colmap %s has no command %s" % (
-            colmap.path, ", ".join(missing))
-        result.update(status="not available", message=message)
-        print("  not available: " + message, flush=True)
-        return result
+        return not_available(result, "colmap %s has no command %s" % (
+            colmap.path, ", ".join(missing)))
 
     if not args.dry_run:
         prepare_workspace(scene, workspace)
@@ -1089,16 +1089,21 @@ def method_definition(method, args):
     return definition
 
 
-def finished_result(method, args):
-    """The method's earlier result when it finished with the same definition."""
-    path = args.output / method.name / RESULT_FILE
+def load_finished(path):
+    """A method's result.json when its run finished and was scored, or None."""
     try:
-        result = json.loads(path.read_text())
+        result = json.loads(Path(path).read_text())
     except (OSError, ValueError):
         return None
     if result.get("status") != "ok" or result.get("evaluation") is None:
         return None
-    if result.get("definition") != method_definition(method, args):
+    return result
+
+
+def finished_result(method, args):
+    """The method's earlier result when it finished with the same definition."""
+    result = load_finished(args.output / method.name / RESULT_FILE)
+    if result is None or result.get("definition") != method_definition(method, args):
         return None
     return result
 

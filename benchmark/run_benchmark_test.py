@@ -509,7 +509,10 @@ n = counts[done % len(counts)]
      "peak_rss_mb": 100.0 + n}))
 """
 
-FAKE_BINARY = "#!/bin/sh\necho 'OpenMVS stub'\nexit 1\n"
+# InterfaceCOLMAP and DensifyPointCloud for the probe: present and loadable
+# (a --help that fails without naming missing shared libraries still runs;
+# the fake run_openmvs.sh above does the work).
+FAKE_OPENMVS_BINARY = "#!/bin/sh\necho 'usage: DensifyPointCloud [options]'\nexit 1\n"
 
 # Scores a --fused_path cloud: F1 2 cm = its number of points; no depth maps.
 FAKE_EVALUATE_CLOUD = r"""#!/usr/bin/env python3
@@ -532,7 +535,7 @@ def make_executable(path, text):
 
 
 class OpenMvsRunTest(unittest.TestCase):
-    """Whole runs of openmvs methods against a stub peer folder."""
+    """Whole runs of openmvs methods against a fake peer folder."""
 
     def setUp(self):
         self.tmp = tempfile.TemporaryDirectory()
@@ -547,7 +550,7 @@ class OpenMvsRunTest(unittest.TestCase):
         self.peer = root / "peers" / "openmvs"
         make_executable(self.peer / "run_openmvs.sh", FAKE_RUN_OPENMVS)
         for binary in rb.OpenMvs.BINARIES:
-            make_executable(self.peer / "bin" / binary, FAKE_BINARY)
+            make_executable(self.peer / "bin" / binary, FAKE_OPENMVS_BINARY)
         (self.peer / "points.txt").write_text("30 10 20")
         self.evaluate = root / "bin" / "dvp_evaluate"
         make_executable(self.evaluate, FAKE_EVALUATE_CLOUD)

@@ -83,14 +83,8 @@ def make_record(suite, scene, scene_dir, result, card, commit, gen_flags):
 
 def stock_result(suite_output, scene_name):
     """Stock's finished result on one scene of a suite run, or None."""
-    path = Path(suite_output) / scene_name / METHOD / rb.RESULT_FILE
-    try:
-        result = json.loads(path.read_text())
-    except (OSError, ValueError):
-        return None
-    if result.get("status") != "ok" or result.get("evaluation") is None:
-        return None
-    return result
+    return rb.load_finished(Path(suite_output) / scene_name / METHOD /
+                            rb.RESULT_FILE)
 
 
 def extract(scenes, suite, suite_output, card, commit, gen_flags, root):
