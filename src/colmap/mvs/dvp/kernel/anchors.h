@@ -57,6 +57,28 @@ DVP_HD int SweepOrder(int i, int n) {
   return (i & 1) ? mid + (i + 1) / 2 : mid - i / 2;
 }
 
+// The selected view (in mask) whose epipolar line at (u, v) moves fastest
+// with depth, -1 when none projects the pixel: the view the reliability
+// sweep runs in.
+DVP_HD int SweepView(const PassContext& ctx, uint32_t mask, float depth, float u, float v) {
+  int sweep_view = -1;
+  float best_speed = 0;
+  for (int j = 0; j < ctx.num_views; ++j) {
+    if (!((mask >> j) & 1u)) continue;
+    const EpipolarRay e = MakeEpipolarRay(ctx.K, ctx.views[j].K, ctx.views[j].src_from_ref, u, v);
+    float u0, v0, u1, v1;
+    if (!EpipolarPoint(e, depth, &u0, &v0) || !EpipolarPoint(e, depth * 1.01f, &u1, &v1)) {
+      continue;
+    }
+    const float speed = (u1 - u0) * (u1 - u0) + (v1 - v0) * (v1 - v0);
+    if (speed > best_speed) {
+      best_speed = speed;
+      sweep_view = j;
+    }
+  }
+  return sweep_view;
+}
+
 // APD-style reliability: sweep the depth along the epipolar line of the
 // selected view with the widest baseline (+-reliability_range px, same
 // normal) and call the pixel reliable when its cost curve has one clear
@@ -78,23 +100,7 @@ DVP_HD bool ClassifyReliable(const PassContext& ctx, int x, int y) {
   if (!patch.valid) return false;
   const float u = static_cast<float>(x), v = static_cast<float>(y);
 
-  // The view whose epipolar line moves fastest with depth.
-  int sweep_view = -1;
-  float best_speed = 0;
-  for (int j = 0; j < ctx.num_views; ++j) {
-    if (!((mask >> j) & 1u)) continue;
-    const EpipolarRay e = MakeEpipolarRay(ctx.K, ctx.views[j].K, ctx.views[j].src_from_ref, u, v);
-    float u0, v0, u1, v1;
-    if (!EpipolarPoint(e, plane.depth, &u0, &v0) ||
-        !EpipolarPoint(e, plane.depth * 1.01f, &u1, &v1)) {
-      continue;
-    }
-    const float speed = (u1 - u0) * (u1 - u0) + (v1 - v0) * (v1 - v0);
-    if (speed > best_speed) {
-      best_speed = speed;
-      sweep_view = j;
-    }
-  }
+  const int sweep_view = SweepView(ctx, mask, plane.depth, u, v);
   if (sweep_view < 0) return false;
   const SourceView& sv = ctx.views[sweep_view];
   const EpipolarRay e = MakeEpipolarRay(ctx.K, sv.K, sv.src_from_ref, u, v);

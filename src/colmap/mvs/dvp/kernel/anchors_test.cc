@@ -90,22 +90,7 @@ bool ReliableByFullSweep(const PassContext& ctx, int x, int y) {
   GatherRefPatch(sampling, x, y, p.patch_radius, p.patch_step, &patch, LabelAt(ctx, x, y));
   if (!patch.valid) return false;
   const float u = static_cast<float>(x), v = static_cast<float>(y);
-  int sweep_view = -1;
-  float best_speed = 0;
-  for (int j = 0; j < ctx.num_views; ++j) {
-    if (!((mask >> j) & 1u)) continue;
-    const EpipolarRay e = MakeEpipolarRay(ctx.K, ctx.views[j].K, ctx.views[j].src_from_ref, u, v);
-    float u0, v0, u1, v1;
-    if (!EpipolarPoint(e, plane.depth, &u0, &v0) ||
-        !EpipolarPoint(e, plane.depth * 1.01f, &u1, &v1)) {
-      continue;
-    }
-    const float speed = (u1 - u0) * (u1 - u0) + (v1 - v0) * (v1 - v0);
-    if (speed > best_speed) {
-      best_speed = speed;
-      sweep_view = j;
-    }
-  }
+  const int sweep_view = SweepView(ctx, mask, plane.depth, u, v);
   if (sweep_view < 0) return false;
   const SourceView& sv = ctx.views[sweep_view];
   const EpipolarRay e = MakeEpipolarRay(ctx.K, sv.K, sv.src_from_ref, u, v);
