@@ -79,6 +79,53 @@ DVP_HD int SweepView(const PassContext& ctx, uint32_t mask, float depth, float u
   return sweep_view;
 }
 
+// What the reliability sweep of one pixel works with: its plane and
+// selected views, its reference patch, and the epipolar ray of the view the
+// sweep runs in (SweepView).
+struct ReliabilitySweep {
+  Plane plane;
+  uint32_t mask = 0;
+  PatchSampling sampling;
+  RefPatch patch;
+  float u = 0, v = 0;
+  EpipolarRay ray;
+};
+
+// Prepares the sweep of pixel (x, y); false when the pixel cannot be
+// reliable: no depth, no selected view, no valid patch, or no view that
+// projects it.
+DVP_HD bool PrepareReliabilitySweep(const PassContext& ctx, int x, int y, ReliabilitySweep* r) {
+  const PixelOffset idx = PixelIndex(ctx, x, y);
+  const KernelParams& p = ctx.params;
+  r->plane = ctx.state.planes[idx];
+  r->mask = ctx.state.view_masks[idx];
+  if (!(r->plane.depth > 0) || r->mask == 0) return false;
+  r->sampling = ReferenceSampling(ctx, x, y);
+  GatherRefPatch(r->sampling, x, y, p.patch_radius, p.patch_step, &r->patch, LabelAt(ctx, x, y));
+  if (!r->patch.valid) return false;
+  r->u = static_cast<float>(x);
+  r->v = static_cast<float>(y);
+  const int sweep_view = SweepView(ctx, r->mask, r->plane.depth, r->u, r->v);
+  if (sweep_view < 0) return false;
+  const SourceView& sv = ctx.views[sweep_view];
+  r->ray = MakeEpipolarRay(ctx.K, sv.K, sv.src_from_ref, r->u, r->v);
+  return true;
+}
+
+// The number of samples of the sweep, and the epipolar shift (px) of
+// sample s of them: evenly from -reliability_range to +reliability_range.
+DVP_HD int ReliabilitySamples(const KernelParams& p) {
+  return p.reliability_samples < 3 ? 3 : p.reliability_samples;
+}
+DVP_HD float ReliabilityShift(const KernelParams& p, int s, int n) {
+  return -p.reliability_range + 2.0f * p.reliability_range * s / (n - 1);
+}
+
+// The mean cost of the sweep's views at `depth` (SweepCost).
+DVP_HD float SweepCostAt(const PassContext& ctx, const ReliabilitySweep& r, float depth) {
+  return SweepCost(ctx, r.sampling, r.patch, r.mask, r.plane, depth, r.u, r.v);
+}
+
 // APD-style reliability: sweep the depth along the epipolar line of the
 // selected view with the widest baseline (+-reliability_range px, same
 // normal) and call the pixel reliable when its cost curve has one clear
@@ -89,30 +136,14 @@ DVP_HD int SweepView(const PassContext& ctx, uint32_t mask, float depth, float u
 // the first far sample within the margin of the centre's cost (the lowest
 // far cost only falls): those are not evaluated.
 DVP_HD bool ClassifyReliable(const PassContext& ctx, int x, int y) {
-  const PixelOffset idx = PixelIndex(ctx, x, y);
   const KernelParams& p = ctx.params;
-  const Plane plane = ctx.state.planes[idx];
-  const uint32_t mask = ctx.state.view_masks[idx];
-  if (!(plane.depth > 0) || mask == 0) return false;
-  const PatchSampling sampling = ReferenceSampling(ctx, x, y);
-  RefPatch patch;
-  GatherRefPatch(sampling, x, y, p.patch_radius, p.patch_step, &patch, LabelAt(ctx, x, y));
-  if (!patch.valid) return false;
-  const float u = static_cast<float>(x), v = static_cast<float>(y);
-
-  const int sweep_view = SweepView(ctx, mask, plane.depth, u, v);
-  if (sweep_view < 0) return false;
-  const SourceView& sv = ctx.views[sweep_view];
-  const EpipolarRay e = MakeEpipolarRay(ctx.K, sv.K, sv.src_from_ref, u, v);
-
-  const int n = p.reliability_samples < 3 ? 3 : p.reliability_samples;
-  auto shift_of = [&](int s) {
-    return -p.reliability_range + 2.0f * p.reliability_range * s / (n - 1);
-  };
+  ReliabilitySweep r;
+  if (!PrepareReliabilitySweep(ctx, x, y, &r)) return false;
+  const int n = ReliabilitySamples(p);
   float centre_cost = kMaxCost;
   for (int s = 0; s < n; ++s) {
-    if (fabsf(shift_of(s)) < 1e-3f) {
-      centre_cost = SweepCost(ctx, sampling, patch, mask, plane, plane.depth, u, v);
+    if (fabsf(ReliabilityShift(p, s, n)) < 1e-3f) {
+      centre_cost = SweepCostAt(ctx, r, r.plane.depth);
       break;
     }
   }
@@ -120,11 +151,11 @@ DVP_HD bool ClassifyReliable(const PassContext& ctx, int x, int y) {
   float far_min = kMaxCost;
   if (!(far_min - centre_cost >= p.reliable_margin)) return false;
   for (int i = 0; i < n; ++i) {
-    const float shift = shift_of(SweepOrder(i, n));
+    const float shift = ReliabilityShift(p, SweepOrder(i, n), n);
     if (!(fabsf(shift) >= 6.0f)) continue;
-    const float depth = EpipolarShiftDepth(e, plane.depth, shift);
+    const float depth = EpipolarShiftDepth(r.ray, r.plane.depth, shift);
     if (!(depth > 0)) continue;
-    const float cost = SweepCost(ctx, sampling, patch, mask, plane, depth, u, v);
+    const float cost = SweepCostAt(ctx, r, depth);
     if (cost < far_min) {
       far_min = cost;
       if (!(far_min - centre_cost >= p.reliable_margin)) return false;
@@ -265,6 +296,111 @@ DVP_HD bool SectorMayHoldReliable(const PassContext& ctx, int x, int y, const Se
                          static_cast<int>(ceilf(y_hi)) + margin);
 }
 
+// The angle of one of the anchor search's 8 sectors: 45 degrees.
+constexpr float kAnchorSector = 0.785398163f;
+
+// Which reliable pixels may anchor a pixel (see SearchAnchors): with the
+// depth-edge aligned prior, those of its homogeneous area (by_label), or
+// for a pixel of no area those on its surface in the prior.
+struct AnchorRule {
+  bool by_label = false;
+  float own_label = -1.0f;
+  PriorSurface surface;  // surface.w == nullptr: any surface
+};
+
+DVP_HD AnchorRule MakeAnchorRule(const PassContext& ctx, int x, int y) {
+  const KernelParams& p = ctx.params;
+  AnchorRule rule;
+  rule.own_label = LabelAt(ctx, x, y);
+  rule.by_label = p.edge_aligned_anchors && ctx.state.labels != nullptr && rule.own_label >= 0;
+  if (p.edge_aligned_anchors && !rule.by_label) rule.surface = ReferenceSampling(ctx, x, y).prior;
+  return rule;
+}
+
+// The anchor candidates of one sector: the reliable pixel of lowest cost
+// that the rule admits (best), and of any area (any, for
+// anchor_area_fallback: the nearest radius that had one).
+struct SectorAnchor {
+  int best_x = -1, best_y = -1;
+  float best_cost = 1e30f;
+  int any_x = -1, any_y = -1;
+  float any_cost = 1e30f;
+  bool any_done = false;
+};
+
+// Takes the reliable pixels within `reach` of a try (tx, ty) into the
+// sector's candidates. A try that lands on an unreliable pixel looks for
+// reliable ones around it (as APD replaces it by the nearest reliable
+// pixel): thin reliable structures such as creases and seams are hit that
+// way.
+DVP_HD void ScanAroundTry(const PassContext& ctx, int x, int y, int tx, int ty, int reach,
+                          const AnchorRule& rule, SectorAnchor* c) {
+  for (int dy = -reach; dy <= reach; ++dy) {
+    for (int dx = -reach; dx <= reach; ++dx) {
+      const int ax = tx + dx, ay = ty + dy;
+      if (!InImage(ctx, ax, ay) || (ax == x && ay == y)) continue;
+      const PixelOffset a = PixelIndex(ctx, ax, ay);
+      if (!ctx.state.reliable[a]) continue;
+      const float cost = ctx.state.costs[a];
+      if (!c->any_done && cost < c->any_cost) {
+        c->any_cost = cost;
+        c->any_x = ax;
+        c->any_y = ay;
+      }
+      if (rule.by_label && LabelAt(ctx, ax, ay) != rule.own_label) continue;  // s in R_p
+      if (OffPriorSurface(rule.surface, ax, ay)) continue;
+      if (cost < c->best_cost) {
+        c->best_cost = cost;
+        c->best_x = ax;
+        c->best_y = ay;
+      }
+    }
+  }
+}
+
+// The sector of angles theta0 +- half a sector around (x, y), walked
+// outwards until a radius has a candidate the rule admits.
+DVP_HD SectorAnchor SearchSector(const PassContext& ctx, int x, int y, float theta0,
+                                 const AnchorRule& rule, Rng* rng) {
+  const KernelParams& p = ctx.params;
+  // With reliable counts, steps whose sector holds no reliable pixel are
+  // passed over whole (their draws skipped): far from any reliable pixel,
+  // the trigonometry of every try was most of the search.
+  const bool bounded = ctx.state.reliable_counts != nullptr;
+  const SectorBounds bounds =
+      bounded ? MakeSectorBounds(theta0, 0.5f * kAnchorSector) : SectorBounds();
+  SectorAnchor c;
+  for (int step = 0;; ++step) {
+    const float radius = step < 5 ? static_cast<float>(2 << step) : 32.0f + 25.0f * (step - 4);
+    if (radius > p.anchor_max_radius) break;
+    const int reach = radius < 8 ? 1 : (radius < 32 ? 2 : 3);
+    if (bounded && !SectorMayHoldReliable(ctx, x, y, bounds, radius, reach)) {
+      rng->Skip(2 * p.anchor_tries);
+      continue;  // nothing found: any_done and the search go on unchanged
+    }
+    for (int t = 0; t < p.anchor_tries; ++t) {
+      const float theta = theta0 + kAnchorSector * (rng->Uniform() - 0.5f);
+      const float r = radius * (0.75f + 0.5f * rng->Uniform());
+      const int tx = static_cast<int>(floorf(x + r * cosf(theta) + 0.5f));
+      const int ty = static_cast<int>(floorf(y + r * sinf(theta) + 0.5f));
+      if (!MayHoldReliable(ctx, tx - reach, ty - reach, tx + reach, ty + reach)) continue;
+      ScanAroundTry(ctx, x, y, tx, ty, reach, rule, &c);
+    }
+    c.any_done = c.any_x >= 0;
+    if (c.best_x >= 0) break;
+  }
+  return c;
+}
+
+// Records (ax, ay) as anchor `num` of pixel idx, with the views it selects.
+DVP_HD void StoreAnchor(const PassContext& ctx, PixelOffset idx, int num, int ax, int ay) {
+  int16_t* anchors = ctx.state.anchors + AnchorCoordinatesOffset(idx);
+  anchors[2 * num] = static_cast<int16_t>(ax);
+  anchors[2 * num + 1] = static_cast<int16_t>(ay);
+  ctx.state.anchor_masks[AnchorMasksOffset(idx) + num] =
+      ctx.state.view_masks[PixelIndex(ctx, ax, ay)];
+}
+
 // Anchor search for an unreliable pixel: in each of 8 sectors around p,
 // walk outwards (radii 2, 4, 8, 16, 32, then +25 px) and take, at the first
 // radius that has any, the reliable pixel of lowest cost among a few jittered
@@ -281,89 +417,27 @@ DVP_HD bool SectorMayHoldReliable(const PassContext& ctx, int x, int y, const Se
 DVP_HD void SearchAnchors(const PassContext& ctx, int x, int y) {
   const PixelOffset idx = PixelIndex(ctx, x, y);
   const KernelParams& p = ctx.params;
-  int16_t* anchors = ctx.state.anchors + AnchorCoordinatesOffset(idx);
   ctx.state.num_anchors[idx] = 0;
   ctx.state.anchor_planes[idx].depth = -1.0f;
   if (!p.use_anchors || ctx.state.reliable[idx]) return;
 
   Rng rng = PixelRng(ctx, x, y, RngStream::kAnchors);
-  const float kSector = 0.785398163f;  // 45 degrees
-  const float rotation = kSector * rng.Uniform();
-  const float own_label = LabelAt(ctx, x, y);
-  const bool filter = p.edge_aligned_anchors && ctx.state.labels != nullptr && own_label >= 0;
-  // A pixel of no area keeps its anchors to its surface in the prior.
-  const PriorSurface surface = p.edge_aligned_anchors && !filter
-                                   ? ReferenceSampling(ctx, x, y).prior
-                                   : PriorSurface();
-
+  const float rotation = kAnchorSector * rng.Uniform();
+  const AnchorRule rule = MakeAnchorRule(ctx, x, y);
   float us[kNumAnchors], vs[kNumAnchors], ds[kNumAnchors];
   int num = 0;
   for (int k = 0; k < kNumAnchors; ++k) {
-    const float theta0 = rotation + k * kSector;
-    // With reliable counts, steps whose sector holds no reliable pixel are
-    // passed over whole (their draws skipped): far from any reliable pixel,
-    // the trigonometry of every try was most of the search.
-    const bool bounded = ctx.state.reliable_counts != nullptr;
-    const SectorBounds bounds = bounded ? MakeSectorBounds(theta0, 0.5f * kSector) : SectorBounds();
-    int best_x = -1, best_y = -1;
-    float best_cost = 1e30f;
-    // The nearest reliable pixel of any area, for anchor_area_fallback.
-    int any_x = -1, any_y = -1;
-    float any_cost = 1e30f;
-    bool any_done = false;
-    for (int step = 0;; ++step) {
-      const float radius = step < 5 ? static_cast<float>(2 << step) : 32.0f + 25.0f * (step - 4);
-      if (radius > p.anchor_max_radius) break;
-      const int reach = radius < 8 ? 1 : (radius < 32 ? 2 : 3);
-      if (bounded && !SectorMayHoldReliable(ctx, x, y, bounds, radius, reach)) {
-        rng.Skip(2 * p.anchor_tries);
-        continue;  // nothing found: any_done and the search go on unchanged
-      }
-      for (int t = 0; t < p.anchor_tries; ++t) {
-        const float theta = theta0 + kSector * (rng.Uniform() - 0.5f);
-        const float r = radius * (0.75f + 0.5f * rng.Uniform());
-        const int tx = static_cast<int>(floorf(x + r * cosf(theta) + 0.5f));
-        const int ty = static_cast<int>(floorf(y + r * sinf(theta) + 0.5f));
-        // A try that lands on an unreliable pixel looks for reliable ones
-        // around it (as APD replaces it by the nearest reliable pixel): thin
-        // reliable structures such as creases and seams are hit that way.
-        if (!MayHoldReliable(ctx, tx - reach, ty - reach, tx + reach, ty + reach)) continue;
-        for (int dy = -reach; dy <= reach; ++dy) {
-          for (int dx = -reach; dx <= reach; ++dx) {
-            const int ax = tx + dx, ay = ty + dy;
-            if (!InImage(ctx, ax, ay) || (ax == x && ay == y)) continue;
-            const PixelOffset a = PixelIndex(ctx, ax, ay);
-            if (!ctx.state.reliable[a]) continue;
-            if (!any_done && ctx.state.costs[a] < any_cost) {
-              any_cost = ctx.state.costs[a];
-              any_x = ax;
-              any_y = ay;
-            }
-            if (filter && LabelAt(ctx, ax, ay) != own_label) continue;  // s in R_p
-            if (OffPriorSurface(surface, ax, ay)) continue;
-            if (ctx.state.costs[a] < best_cost) {
-              best_cost = ctx.state.costs[a];
-              best_x = ax;
-              best_y = ay;
-            }
-          }
-        }
-      }
-      any_done = any_x >= 0;
-      if (best_x >= 0) break;
+    const SectorAnchor anchor = SearchSector(ctx, x, y, rotation + k * kAnchorSector, rule, &rng);
+    int ax = anchor.best_x, ay = anchor.best_y;
+    if (ax < 0 && rule.by_label && p.anchor_area_fallback) {
+      ax = anchor.any_x;
+      ay = anchor.any_y;
     }
-    if (best_x < 0 && filter && p.anchor_area_fallback) {
-      best_x = any_x;
-      best_y = any_y;
-    }
-    if (best_x < 0) continue;
-    anchors[2 * num] = static_cast<int16_t>(best_x);
-    anchors[2 * num + 1] = static_cast<int16_t>(best_y);
-    ctx.state.anchor_masks[AnchorMasksOffset(idx) + num] =
-        ctx.state.view_masks[PixelIndex(ctx, best_x, best_y)];
-    us[num] = static_cast<float>(best_x);
-    vs[num] = static_cast<float>(best_y);
-    ds[num] = ctx.state.planes[PixelIndex(ctx, best_x, best_y)].depth;
+    if (ax < 0) continue;
+    StoreAnchor(ctx, idx, num, ax, ay);
+    us[num] = static_cast<float>(ax);
+    vs[num] = static_cast<float>(ay);
+    ds[num] = ctx.state.planes[PixelIndex(ctx, ax, ay)].depth;
     ++num;
   }
   ctx.state.num_anchors[idx] = static_cast<uint8_t>(num);

@@ -10,25 +10,10 @@ namespace mvs {
 namespace dvp {
 namespace {
 
-using testing::RenderPlane;
-using testing::TestIntrinsics;
-using testing::TexturedPlane;
-using testing::TranslatedCamera;
-
 // Host buffers behind a PassContext of one reference and two sources.
-struct HostContext {
-  HostContext(int w, int h, const TexturedPlane& plane) : width(w), height(h) {
-    K = TestIntrinsics(w, h);
-    ref = RenderPlane(plane, K, Rigid(), w, h);
-    for (float bx : {-0.25f, 0.25f}) {
-      SourceView v;
-      v.K = K;
-      v.src_from_ref = TranslatedCamera(MakeVec3(bx, 0, 0));
-      v.ref_from_src = TranslatedCamera(MakeVec3(-bx, 0, 0));
-      srcs.push_back(RenderPlane(plane, K, v.src_from_ref, w, h));
-      views.push_back(v);
-    }
-    for (size_t j = 0; j < views.size(); ++j) views[j].image = ImageView{srcs[j].data.data(), w, h};
+struct HostContext : testing::PlaneScene {
+  HostContext(int w, int h, const testing::TexturedPlane& plane)
+      : PlaneScene(plane, w, h, {MakeVec3(-0.25f, 0, 0), MakeVec3(0.25f, 0, 0)}) {
     const size_t n = static_cast<size_t>(w) * h;
     planes.assign(n, Plane());
     for (auto& p : planes) p.depth = 2.0f;  // the true depth of the default plane
@@ -39,10 +24,6 @@ struct HostContext {
     anchor_masks.assign(n * kNumAnchors, 0);
     num_anchors.assign(n, 0);
     anchor_planes.assign(n, Plane());
-    ctx.ref = ImageView{ref.data.data(), w, h};
-    ctx.K = K;
-    ctx.views = views.data();
-    ctx.num_views = 2;
     ctx.state.planes = planes.data();
     ctx.state.costs = costs.data();
     ctx.state.view_masks = masks.data();
@@ -55,21 +36,29 @@ struct HostContext {
     ctx.params.depth_max = 10.0f;
     ctx.params.anchor_max_radius = 60;
   }
-  int width, height;
-  Intrinsics K;
-  HostImage ref;
-  std::vector<HostImage> srcs;
-  std::vector<SourceView> views;
+  // The prior's areas: label(x, y) per pixel; where unreliable(x, y), the
+  // pixel is unreliable.
+  template <typename Label, typename Unreliable>
+  void SetAreas(const Label& label, const Unreliable& unreliable) {
+    labels.resize(reliable.size());
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x) {
+        labels[y * width + x] = label(x, y);
+        if (unreliable(x, y)) reliable[y * width + x] = 0;
+      }
+    ctx.state.labels = labels.data();
+  }
+  // The column of anchor a of pixel idx.
+  int AnchorX(int idx, int a) const { return anchors[idx * 2 * kNumAnchors + 2 * a]; }
   std::vector<Plane> planes, anchor_planes;
   std::vector<float> costs, labels;
   std::vector<uint32_t> masks, anchor_masks;
   std::vector<uint8_t> reliable, num_anchors;
   std::vector<int16_t> anchors;
-  PassContext ctx;
 };
 
 TEST(ClassifyReliable, TexturedAtTrueDepthIsReliableTexturelessIsNot) {
-  TexturedPlane plane;
+  testing::TexturedPlane plane;
   HostContext textured(96, 72, plane);
   EXPECT_TRUE(ClassifyReliable(textured.ctx, 48, 36));
   plane.amplitude = 0.0f;
@@ -80,28 +69,17 @@ TEST(ClassifyReliable, TexturedAtTrueDepthIsReliableTexturelessIsNot) {
 // ClassifyReliable as it evaluated every sample of the sweep: the oracle
 // for the samples the kernel leaves out.
 bool ReliableByFullSweep(const PassContext& ctx, int x, int y) {
-  const int idx = PixelIndex(ctx, x, y);
   const KernelParams& p = ctx.params;
-  const Plane plane = ctx.state.planes[idx];
-  const uint32_t mask = ctx.state.view_masks[idx];
-  if (!(plane.depth > 0) || mask == 0) return false;
-  const PatchSampling sampling = ReferenceSampling(ctx, x, y);
-  RefPatch patch;
-  GatherRefPatch(sampling, x, y, p.patch_radius, p.patch_step, &patch, LabelAt(ctx, x, y));
-  if (!patch.valid) return false;
-  const float u = static_cast<float>(x), v = static_cast<float>(y);
-  const int sweep_view = SweepView(ctx, mask, plane.depth, u, v);
-  if (sweep_view < 0) return false;
-  const SourceView& sv = ctx.views[sweep_view];
-  const EpipolarRay e = MakeEpipolarRay(ctx.K, sv.K, sv.src_from_ref, u, v);
+  ReliabilitySweep r;
+  if (!PrepareReliabilitySweep(ctx, x, y, &r)) return false;
   float centre_cost = kMaxCost, far_min = kMaxCost;
-  const int n = p.reliability_samples < 3 ? 3 : p.reliability_samples;
+  const int n = ReliabilitySamples(p);
   for (int s = 0; s < n; ++s) {
-    const float shift = -p.reliability_range + 2.0f * p.reliability_range * s / (n - 1);
+    const float shift = ReliabilityShift(p, s, n);
     const bool centre = fabsf(shift) < 1e-3f;
-    const float depth = centre ? plane.depth : EpipolarShiftDepth(e, plane.depth, shift);
+    const float depth = centre ? r.plane.depth : EpipolarShiftDepth(r.ray, r.plane.depth, shift);
     if (!(depth > 0)) continue;
-    const float cost = SweepCost(ctx, sampling, patch, mask, plane, depth, u, v);
+    const float cost = SweepCostAt(ctx, r, depth);
     if (centre) {
       centre_cost = cost;
     } else if (fabsf(shift) >= 6.0f && cost < far_min) {
@@ -114,7 +92,7 @@ bool ReliableByFullSweep(const PassContext& ctx, int x, int y) {
 // The sweep stops at the first far sample that decides the verdict; the
 // verdict must be the full sweep's, on planes near and far from the truth.
 TEST(ClassifyReliable, StoppingEarlyKeepsTheFullSweepsVerdict) {
-  TexturedPlane plane;
+  testing::TexturedPlane plane;
   plane.poster_min_x = -0.3f;  // a plain margin around a textured poster
   plane.poster_max_x = 0.3f;
   plane.poster_min_y = -0.25f;
@@ -167,24 +145,17 @@ TEST(FitInverseDepthPlane, RecoversATiltedPlane) {
 
 // S' = {s in S | s in R_p}: with labels, no anchor leaves p's area.
 TEST(SearchAnchors, EdgeAlignedAnchorsStayInTheHomogeneousArea) {
-  TexturedPlane plane;
+  testing::TexturedPlane plane;
   HostContext hc(96, 72, plane);
   const int px = 40, py = 36, boundary_x = 48;
-  hc.labels.assign(hc.reliable.size(), 0.0f);
-  for (int y = 0; y < hc.height; ++y)
-    for (int x = 0; x < hc.width; ++x) {
-      if (x >= boundary_x) hc.labels[y * hc.width + x] = 1.0f;
-      // Unreliable disc around p: anchors must come from farther away.
-      if ((x - px) * (x - px) + (y - py) * (y - py) < 12 * 12) hc.reliable[y * hc.width + x] = 0;
-    }
-  hc.ctx.state.labels = hc.labels.data();
+  // Unreliable disc around p: anchors must come from farther away.
+  hc.SetAreas([&](int x, int) { return x >= boundary_x ? 1.0f : 0.0f; },
+              [&](int x, int y) { return (x - px) * (x - px) + (y - py) * (y - py) < 12 * 12; });
   const int idx = py * hc.width + px;
 
   auto anchors_right_of_boundary = [&]() {
     int n = 0;
-    for (int a = 0; a < hc.num_anchors[idx]; ++a) {
-      if (hc.anchors[idx * 2 * kNumAnchors + 2 * a] >= boundary_x) ++n;
-    }
+    for (int a = 0; a < hc.num_anchors[idx]; ++a) n += hc.AnchorX(idx, a) >= boundary_x;
     return n;
   };
   hc.ctx.params.edge_aligned_anchors = false;
@@ -212,16 +183,12 @@ TEST(SearchAnchors, EdgeAlignedAnchorsStayInTheHomogeneousArea) {
 // it has none. (Here they line up along the areas' border, so no plane
 // goes through them: PriorPlane prefers the area's plane then.)
 TEST(SearchAnchors, AreaFallbackGivesAnchorsWhereTheOwnAreaHasNone) {
-  TexturedPlane plane;
+  testing::TexturedPlane plane;
   HostContext hc(96, 72, plane);
   const int px = 24, py = 36, boundary_x = 40;
-  hc.labels.assign(hc.reliable.size(), 1.0f);
-  for (int y = 0; y < hc.height; ++y)
-    for (int x = 0; x < boundary_x; ++x) {
-      hc.labels[y * hc.width + x] = 0.0f;  // p's area: unreliable throughout
-      hc.reliable[y * hc.width + x] = 0;
-    }
-  hc.ctx.state.labels = hc.labels.data();
+  // p's area (label 0): unreliable throughout.
+  hc.SetAreas([&](int x, int) { return x < boundary_x ? 0.0f : 1.0f; },
+              [&](int x, int) { return x < boundary_x; });
   const int idx = py * hc.width + px;
   hc.ctx.params.edge_aligned_anchors = true;
   hc.ctx.params.anchor_area_fallback = false;
@@ -232,7 +199,7 @@ TEST(SearchAnchors, AreaFallbackGivesAnchorsWhereTheOwnAreaHasNone) {
   SearchAnchors(hc.ctx, px, py);
   EXPECT_GE(hc.num_anchors[idx], 3);
   for (int a = 0; a < hc.num_anchors[idx]; ++a) {
-    EXPECT_GE(hc.anchors[idx * 2 * kNumAnchors + 2 * a], boundary_x);
+    EXPECT_GE(hc.AnchorX(idx, a), boundary_x);
   }
 }
 
@@ -240,9 +207,9 @@ TEST(SearchAnchors, AreaFallbackGivesAnchorsWhereTheOwnAreaHasNone) {
 // bounds, whichever axes the sector straddles.
 TEST(MakeSectorBounds, HoldsEveryAngleOfTheSector) {
   Rng rng = Rng::ForPixel(1, 2, 3);
-  const float half = 0.5f * 0.785398163f;
+  const float half = 0.5f * kAnchorSector;
   for (int trial = 0; trial < 2000; ++trial) {
-    const float theta = 8 * 0.785398163f * rng.Uniform();
+    const float theta = 8 * kAnchorSector * rng.Uniform();
     const SectorBounds b = MakeSectorBounds(theta, half);
     for (int i = 0; i <= 20; ++i) {
       const float a = theta - half + 2 * half * i / 20.0f;
@@ -260,7 +227,7 @@ TEST(MakeSectorBounds, HoldsEveryAngleOfTheSector) {
 // steps without a reliable pixel: with and without them, every pixel gets
 // the same anchors.
 TEST(SearchAnchors, ReliableCountsChangeNoAnchor) {
-  TexturedPlane plane;
+  testing::TexturedPlane plane;
   HostContext hc(96, 72, plane);
   Rng rng = Rng::ForPixel(5, 6, 7);
   hc.labels.assign(hc.reliable.size(), 0.0f);

@@ -12,29 +12,17 @@ namespace mvs {
 namespace dvp {
 namespace {
 
-using testing::RenderPlane;
-using testing::TestIntrinsics;
-using testing::TexturedPlane;
-using testing::TranslatedCamera;
-
 constexpr int kWidth = 120, kHeight = 90;
 
 struct Scene {
   Scene() {
     plane.n = Normalized(MakeVec3(0.25f, 0.1f, -1.0f));
     plane.c = 2.0f * -plane.n.z;  // passes through (0, 0, 2)
-    K = TestIntrinsics(kWidth, kHeight);
-    ref = RenderPlane(plane, K, Rigid(), kWidth, kHeight, &ref_depth);
-    for (Vec3 c : {MakeVec3(-0.3f, 0, 0), MakeVec3(0.3f, 0.05f, 0)}) {
-      const Rigid src_from_ref = TranslatedCamera(c);
-      srcs.push_back(RenderPlane(plane, K, src_from_ref, kWidth, kHeight));
-      PassSource s;
-      s.K = K;
-      s.src_from_ref = src_from_ref;
-      s.ref_from_src = TranslatedCamera(-c);
-      sources.push_back(s);
-    }
-    for (size_t j = 0; j < sources.size(); ++j) sources[j].image = &srcs[j];
+    K = testing::TestIntrinsics(kWidth, kHeight);
+    ref = testing::RenderPlane(plane, K, Rigid(), kWidth, kHeight, &ref_depth);
+    sources = testing::RenderedSources(
+        K, {MakeVec3(-0.3f, 0, 0), MakeVec3(0.3f, 0.05f, 0)},
+        [&](const Rigid& T) { return testing::RenderPlane(plane, K, T, kWidth, kHeight); }, &srcs);
     problem.ref_image = &ref;
     problem.K = K;
     problem.sources = sources;
@@ -54,7 +42,7 @@ struct Scene {
       }
     return static_cast<double>(good) / total;
   }
-  TexturedPlane plane;
+  testing::TexturedPlane plane;
   Intrinsics K;
   HostImage ref, ref_depth;
   std::vector<HostImage> srcs;

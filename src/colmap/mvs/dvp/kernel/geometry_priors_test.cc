@@ -17,9 +17,7 @@ std::vector<SourceView> RandomViews(Rng* rng, int n) {
   for (auto& v : views) {
     const Vec3 c = MakeVec3(2.0f * (rng->Uniform() - 0.5f), 1.0f * (rng->Uniform() - 0.5f),
                             0.6f * (rng->Uniform() - 0.5f));
-    v.src_from_ref = testing::TranslatedCamera(c);
-    v.ref_from_src = testing::TranslatedCamera(-c);
-    v.K = Intrinsics{500, 500, 320, 240};
+    v = testing::TranslatedSource<SourceView>(Intrinsics{500, 500, 320, 240}, c);
   }
   return views;
 }
@@ -97,10 +95,7 @@ TEST(EpipolarDepthIntervals, OrderStatisticsAcrossViews) {
 TEST(RestoresView, RestoresVisiblePixelsOnly) {
   const int w = 80, h = 60;
   const Intrinsics K = testing::TestIntrinsics(w, h);
-  std::vector<SourceView> views(1);
-  views[0].K = K;
-  views[0].src_from_ref = testing::TranslatedCamera(MakeVec3(0.5f, 0, 0));
-  views[0].ref_from_src = testing::TranslatedCamera(MakeVec3(-0.5f, 0, 0));
+  std::vector<SourceView> views = {testing::TranslatedSource<SourceView>(K, MakeVec3(0.5f, 0, 0))};
   // The source's depth map: wall at 4 m, except where an occluder at 1 m
   // covers its columns below 40.
   std::vector<float> src_depth(w * h);
@@ -133,40 +128,33 @@ TEST(RestoresView, RestoresVisiblePixelsOnly) {
   EXPECT_EQ(restored_occluded, 0);
 }
 
-// S''_ij: an anchor invisible in view j does not enter view j's cost.
-TEST(ViewCost, DropsAnchorsInvisibleInTheView) {
-  testing::TexturedPlane plane;
-  const int w = 96, h = 72;
-  const Intrinsics K = testing::TestIntrinsics(w, h);
-  const HostImage ref = testing::RenderPlane(plane, K, Rigid(), w, h);
-  std::vector<HostImage> imgs;
-  std::vector<SourceView> views(2);
-  for (int j = 0; j < 2; ++j) {
-    views[j].K = K;
-    views[j].src_from_ref = testing::TranslatedCamera(MakeVec3(j == 0 ? 0.25f : -0.25f, 0, 0));
-    views[j].ref_from_src = testing::TranslatedCamera(MakeVec3(j == 0 ? -0.25f : 0.25f, 0, 0));
-    imgs.push_back(testing::RenderPlane(plane, K, views[j].src_from_ref, w, h));
-  }
-  // View 1 shows garbage where anchor 0's patch lands.
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < 30; ++x) imgs[1].data[y * w + x] = ((x * 7 + y * 13) % 5) / 5.0f;
-  for (int j = 0; j < 2; ++j) views[j].image = ImageView{imgs[j].data.data(), w, h};
-  PassContext ctx;
-  ctx.ref = ImageView{ref.data.data(), w, h};
-  ctx.K = K;
-  ctx.views = views.data();
-  ctx.num_views = 2;
+// A deformable patch set on row 36: the centre patch at x (step 5) and two
+// anchor patches at a0 and a1 (step 2), the anchors in every view.
+PatchSet TwoAnchorPatchSet(const PassContext& ctx, int x, int a0, int a1) {
   PatchSet ps;
   ps.deformable = true;
   ps.sampling = MakePatchSampling(ctx.ref, 0.2f, 5.0f);
-  GatherRefPatch(ps.sampling, 48, 36, 5, 5, &ps.centre);
-  GatherRefPatch(ps.sampling, 20, 36, 5, 2, &ps.anchors[0]);
-  GatherRefPatch(ps.sampling, 70, 36, 5, 2, &ps.anchors[1]);
+  GatherRefPatch(ps.sampling, x, 36, 5, 5, &ps.centre);
+  GatherRefPatch(ps.sampling, a0, 36, 5, 2, &ps.anchors[0]);
+  GatherRefPatch(ps.sampling, a1, 36, 5, 2, &ps.anchors[1]);
   ps.num_anchors = 2;
+  ps.anchor_masks[0] = ps.anchor_masks[1] = ~0u;
+  return ps;
+}
+
+// S''_ij: an anchor invisible in view j does not enter view j's cost.
+TEST(ViewCost, DropsAnchorsInvisibleInTheView) {
+  testing::PlaneScene scene(testing::TexturedPlane(), 96, 72,
+                            {MakeVec3(0.25f, 0, 0), MakeVec3(-0.25f, 0, 0)});
+  // View 1 shows garbage where anchor 0's patch lands.
+  for (int y = 0; y < scene.height; ++y)
+    for (int x = 0; x < 30; ++x) {
+      scene.srcs[1].data[y * scene.width + x] = ((x * 7 + y * 13) % 5) / 5.0f;
+    }
+  const PassContext& ctx = scene.ctx;
+  PatchSet ps = TwoAnchorPatchSet(ctx, 48, 20, 70);
   Plane truth;
   truth.depth = 2.0f;
-  ps.anchor_masks[0] = 0b11u;
-  ps.anchor_masks[1] = 0b11u;
   const float with_invisible = ViewCost(ctx, ps, 1, truth, 48, 36);
   ps.anchor_masks[0] = 0b01u;  // anchor 0 invisible in view 1
   const float without = ViewCost(ctx, ps, 1, truth, 48, 36);
@@ -176,56 +164,62 @@ TEST(ViewCost, DropsAnchorsInvisibleInTheView) {
 }
 
 // The three readings of an anchor that the plane warps out of a source
-// image, with the per-view anchor sets off (every anchor in every view).
-TEST(ViewCost, AnchorWarpedOutOfTheSourceImage) {
-  testing::TexturedPlane plane;
-  const int w = 96, h = 72;
-  const Intrinsics K = testing::TestIntrinsics(w, h);
-  const HostImage ref = testing::RenderPlane(plane, K, Rigid(), w, h);
-  SourceView view;
-  view.K = K;
+// image, with the per-view anchor sets off (every anchor in every view):
+// the pixel (60, 36) on the true plane, anchor 0 inside the source, anchor
+// 1 outside it.
+class AnchorWarpedOutOfTheSourceImage : public ::testing::Test {
+ protected:
   // The source sees the plane shifted by about 25 px: the patch at x = 8
-  // lands left of the image, the one at x = 48 inside it.
-  view.src_from_ref = testing::TranslatedCamera(MakeVec3(0.6f, 0, 0));
-  view.ref_from_src = testing::TranslatedCamera(MakeVec3(-0.6f, 0, 0));
-  const HostImage src = testing::RenderPlane(plane, K, view.src_from_ref, w, h);
-  view.image = ImageView{src.data.data(), w, h};
-  PassContext ctx;
-  ctx.ref = ImageView{ref.data.data(), w, h};
-  ctx.K = K;
-  ctx.views = &view;
-  ctx.num_views = 1;
-  Plane truth;
-  truth.depth = 2.0f;
-  const Homography H =
-      PlaneHomography(K, K, view.src_from_ref, truth.n, PlaneOffset(K, truth, 60, 36));
+  // lands left of the image, the one at x = 70 inside it.
+  AnchorWarpedOutOfTheSourceImage()
+      : scene(testing::TexturedPlane(), 96, 72, {MakeVec3(0.6f, 0, 0)}),
+        ctx(scene.ctx),
+        view(scene.views[0]),
+        ps(TwoAnchorPatchSet(ctx, 60, 70, 8)) {
+    truth.depth = 2.0f;
+  }
+
+  void SetUp() override {
+    ASSERT_TRUE(PatchInsideSource(ps.anchors[0], view.image, HomographyOf(truth)));
+    ASSERT_FALSE(PatchInsideSource(ps.anchors[1], view.image, HomographyOf(truth)));
+    ASSERT_EQ(PatchCost(ps.sampling, ps.anchors[1], view.image, HomographyOf(truth)), kMaxCost);
+    PatchSet inside = ps;
+    inside.num_anchors = 1;
+    inside_only = ViewCost(ctx, inside, 0, truth, 60, 36);
+    EXPECT_LT(inside_only, 0.1f);
+  }
+
+  Homography HomographyOf(const Plane& plane) const {
+    return PlaneHomography(scene.K, view.K, view.src_from_ref, plane.n,
+                           PlaneOffset(scene.K, plane, 60, 36));
+  }
+
+  testing::PlaneScene scene;
+  PassContext& ctx;
+  const SourceView& view;
   PatchSet ps;
-  ps.deformable = true;
-  ps.sampling = MakePatchSampling(ctx.ref, 0.2f, 5.0f);
-  GatherRefPatch(ps.sampling, 60, 36, 5, 5, &ps.centre);
-  GatherRefPatch(ps.sampling, 70, 36, 5, 2, &ps.anchors[0]);
-  GatherRefPatch(ps.sampling, 8, 36, 5, 2, &ps.anchors[1]);
-  ASSERT_TRUE(PatchInsideSource(ps.anchors[0], view.image, H));
-  ASSERT_FALSE(PatchInsideSource(ps.anchors[1], view.image, H));
-  ASSERT_EQ(PatchCost(ps.sampling, ps.anchors[1], view.image, H), kMaxCost);
-  ps.anchor_masks[0] = ps.anchor_masks[1] = ~0u;  // as with S'' switched off
-  ps.num_anchors = 1;
-  const float inside_only = ViewCost(ctx, ps, 0, truth, 60, 36);
-  ps.num_anchors = 2;
+  Plane truth;
+  float inside_only = 0;  // the view's cost on anchor 0 alone
+};
+
+TEST_F(AnchorWarpedOutOfTheSourceImage, SkippedPerPlaneLeavesTheAnchorsInside) {
   ctx.params.anchor_outside_source = kAnchorOutsideSkipPerPlane;
   EXPECT_FLOAT_EQ(ViewCost(ctx, ps, 0, truth, 60, 36), inside_only);
-  EXPECT_LT(inside_only, 0.1f);
+}
 
-  // APD's reading (the default): the anchor outside costs the maximum.
-  ctx.params.anchor_outside_source = kAnchorOutsideMaxCost;
+// APD's reading (the default): the anchor outside costs the maximum.
+TEST_F(AnchorWarpedOutOfTheSourceImage, CostsTheMaximumByDefault) {
   ASSERT_EQ(KernelParams().anchor_outside_source, kAnchorOutsideMaxCost);
+  ctx.params.anchor_outside_source = kAnchorOutsideMaxCost;
   const float lambda = ctx.params.lambda;
   EXPECT_GT(ViewCost(ctx, ps, 0, truth, 60, 36),
             inside_only + (1.0f - lambda) * 0.5f * kMaxCost - 0.15f);
+}
 
-  // Decided by the current plane: with the true plane current, anchor 1
-  // leaves the view's mask, and any other hypothesis is then scored on
-  // anchor 0 alone, even one that would keep anchor 1 inside.
+// Decided by the current plane: with the true plane current, anchor 1
+// leaves the view's mask, and any other hypothesis is then scored on
+// anchor 0 alone, even one that would keep anchor 1 inside.
+TEST_F(AnchorWarpedOutOfTheSourceImage, DecidedByTheCurrentPlane) {
   ctx.params.anchor_outside_source = kAnchorOutsideSkipByCurrent;
   PatchSet by_current = ps;
   DropAnchorsOutsideSources(ctx, 60, 36, truth, &by_current);
@@ -234,9 +228,7 @@ TEST(ViewCost, AnchorWarpedOutOfTheSourceImage) {
   EXPECT_FLOAT_EQ(ViewCost(ctx, by_current, 0, truth, 60, 36), inside_only);
   Plane far = truth;
   far.depth = 50.0f;  // parallax of about 1 px: both anchors inside
-  const Homography H_far =
-      PlaneHomography(K, K, view.src_from_ref, far.n, PlaneOffset(K, far, 60, 36));
-  ASSERT_TRUE(PatchInsideSource(ps.anchors[1], view.image, H_far));
+  ASSERT_TRUE(PatchInsideSource(ps.anchors[1], view.image, HomographyOf(far)));
   PatchSet one_anchor = ps;
   one_anchor.num_anchors = 1;
   EXPECT_FLOAT_EQ(ViewCost(ctx, by_current, 0, far, 60, 36),
@@ -251,26 +243,13 @@ TEST(ViewCost, AnchorWarpedOutOfTheSourceImage) {
 // reaches the best score; ScoreBelow must still say exactly whether the
 // full WeightedCost plus the penalty scores below the bound.
 TEST(ScoreBelow, DecidesAsTheFullWeightedCostDoes) {
-  testing::TexturedPlane plane;
-  const int w = 96, h = 72;
-  const Intrinsics K = testing::TestIntrinsics(w, h);
-  const HostImage ref = testing::RenderPlane(plane, K, Rigid(), w, h);
   Rng rng = Rng::ForPixel(8, 9, 10);
-  std::vector<SourceView> views(4);
-  std::vector<HostImage> imgs;
-  for (auto& view : views) {
-    const Vec3 c = MakeVec3(0.5f * (rng.Uniform() - 0.5f), 0.3f * (rng.Uniform() - 0.5f), 0);
-    view.K = K;
-    view.src_from_ref = testing::TranslatedCamera(c);
-    view.ref_from_src = testing::TranslatedCamera(-c);
-    imgs.push_back(testing::RenderPlane(plane, K, view.src_from_ref, w, h));
+  std::vector<Vec3> centres(4);
+  for (Vec3& c : centres) {
+    c = MakeVec3(0.5f * (rng.Uniform() - 0.5f), 0.3f * (rng.Uniform() - 0.5f), 0);
   }
-  for (size_t j = 0; j < views.size(); ++j) views[j].image = ImageView{imgs[j].data.data(), w, h};
-  PassContext ctx;
-  ctx.ref = ImageView{ref.data.data(), w, h};
-  ctx.K = K;
-  ctx.views = views.data();
-  ctx.num_views = static_cast<int>(views.size());
+  const testing::PlaneScene scene(testing::TexturedPlane(), 96, 72, centres);
+  const PassContext& ctx = scene.ctx;
   int below = 0, not_below = 0;
   for (int trial = 0; trial < 300; ++trial) {
     const int x = 10 + static_cast<int>(76 * rng.Uniform());

@@ -10,18 +10,13 @@ namespace mvs {
 namespace dvp {
 namespace {
 
-using testing::RenderPlane;
-using testing::TestIntrinsics;
-using testing::TexturedPlane;
-using testing::TranslatedCamera;
-
 class MatchingCostTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    K = TestIntrinsics(96, 72);
-    src_from_ref = TranslatedCamera(MakeVec3(0.2f, 0, 0));
-    ref = RenderPlane(plane, K, Rigid(), 96, 72);
-    src = RenderPlane(plane, K, src_from_ref, 96, 72);
+    K = testing::TestIntrinsics(96, 72);
+    src_from_ref = testing::TranslatedCamera(MakeVec3(0.2f, 0, 0));
+    ref = testing::RenderPlane(plane, K, Rigid(), 96, 72);
+    src = testing::RenderPlane(plane, K, src_from_ref, 96, 72);
   }
   float Cost(float depth, int step) const {
     const PatchSampling sampling =
@@ -34,7 +29,7 @@ class MatchingCostTest : public ::testing::Test {
         PlaneHomography(K, K, src_from_ref, p.n, PlaneOffset(K, p, 48, 36));
     return PatchCost(sampling, patch, ImageView{src.data.data(), 96, 72}, H);
   }
-  TexturedPlane plane;
+  testing::TexturedPlane plane;
   Intrinsics K;
   Rigid src_from_ref;
   HostImage ref, src;

@@ -21,12 +21,6 @@ namespace mvs {
 namespace dvp {
 namespace {
 
-using testing::Occlude;
-using testing::RenderPlane;
-using testing::TestIntrinsics;
-using testing::TexturedPlane;
-using testing::TranslatedCamera;
-
 constexpr int kWidth = 128, kHeight = 96;
 
 struct BoardBeforeWall {
@@ -39,18 +33,15 @@ struct BoardBeforeWall {
     board.poster_max_x = -0.05f;
     board.poster_min_y = -2.0f;
     board.poster_max_y = 2.0f;
-    K = TestIntrinsics(kWidth, kHeight);
+    K = testing::TestIntrinsics(kWidth, kHeight);
     ref = Render(Rigid(), &ref_depth);
-    for (Vec3 c : {MakeVec3(-0.25f, 0, 0), MakeVec3(0.25f, 0.03f, 0), MakeVec3(0, -0.2f, 0)}) {
-      PassSource s;
-      s.K = K;
-      s.src_from_ref = TranslatedCamera(c);
-      s.ref_from_src = TranslatedCamera(-c);
-      HostImage unused;
-      srcs.push_back(Render(s.src_from_ref, &unused));
-      sources.push_back(s);
-    }
-    for (size_t j = 0; j < sources.size(); ++j) sources[j].image = &srcs[j];
+    sources = testing::RenderedSources(
+        K, {MakeVec3(-0.25f, 0, 0), MakeVec3(0.25f, 0.03f, 0), MakeVec3(0, -0.2f, 0)},
+        [&](const Rigid& T) {
+          HostImage unused;
+          return Render(T, &unused);
+        },
+        &srcs);
     // The prior's areas from the true depth edge: board 1, wall 0.
     labels = ref_depth;
     for (float& l : labels.data) l = l < 2.5f ? 1.0f : 0.0f;
@@ -59,9 +50,9 @@ struct BoardBeforeWall {
 
   HostImage Render(const Rigid& T, HostImage* depth) const {
     HostImage wall_depth, board_depth;
-    const HostImage w = RenderPlane(wall, K, T, kWidth, kHeight, &wall_depth);
-    const HostImage b = RenderPlane(board, K, T, kWidth, kHeight, &board_depth);
-    return Occlude(b, board_depth, w, wall_depth, depth);
+    const HostImage w = testing::RenderPlane(wall, K, T, kWidth, kHeight, &wall_depth);
+    const HostImage b = testing::RenderPlane(board, K, T, kWidth, kHeight, &board_depth);
+    return testing::Occlude(b, board_depth, w, wall_depth, depth);
   }
 
   // Share of wall pixels within 8 px right of the board's edge that took
@@ -79,7 +70,7 @@ struct BoardBeforeWall {
     return static_cast<double>(fat) / total;
   }
 
-  TexturedPlane wall, board;
+  testing::TexturedPlane wall, board;
   Intrinsics K;
   HostImage ref, ref_depth, labels;
   std::vector<HostImage> srcs;

@@ -18,11 +18,6 @@ namespace mvs {
 namespace dvp {
 namespace {
 
-using testing::RenderPlane;
-using testing::TestIntrinsics;
-using testing::TexturedPlane;
-using testing::TranslatedCamera;
-
 constexpr int kWidth = 128, kHeight = 96;
 
 struct PosterWall {
@@ -34,18 +29,11 @@ struct PosterWall {
     wall.poster_max_x = -0.45f;
     wall.poster_min_y = -0.4f;
     wall.poster_max_y = 0.4f;
-    K = TestIntrinsics(kWidth, kHeight);
-    ref = RenderPlane(wall, K, Rigid(), kWidth, kHeight, &ref_depth);
-    for (Vec3 c : {MakeVec3(-0.3f, 0, 0), MakeVec3(0.3f, 0.05f, 0), MakeVec3(0, -0.25f, 0)}) {
-      const Rigid src_from_ref = TranslatedCamera(c);
-      srcs.push_back(RenderPlane(wall, K, src_from_ref, kWidth, kHeight));
-      PassSource s;
-      s.K = K;
-      s.src_from_ref = src_from_ref;
-      s.ref_from_src = TranslatedCamera(-c);
-      sources.push_back(s);
-    }
-    for (size_t j = 0; j < sources.size(); ++j) sources[j].image = &srcs[j];
+    K = testing::TestIntrinsics(kWidth, kHeight);
+    ref = testing::RenderPlane(wall, K, Rigid(), kWidth, kHeight, &ref_depth);
+    sources = testing::RenderedSources(
+        K, {MakeVec3(-0.3f, 0, 0), MakeVec3(0.3f, 0.05f, 0), MakeVec3(0, -0.25f, 0)},
+        [&](const Rigid& T) { return testing::RenderPlane(wall, K, T, kWidth, kHeight); }, &srcs);
     // The prior's areas: the poster, the wall, and a boundary between them.
     labels.width = kWidth;
     labels.height = kHeight;
@@ -91,7 +79,7 @@ struct PosterWall {
     return static_cast<double>(good) / total;
   }
 
-  TexturedPlane wall;
+  testing::TexturedPlane wall;
   Intrinsics K;
   HostImage ref, ref_depth, labels;
   std::vector<HostImage> srcs;

@@ -15,9 +15,6 @@ namespace mvs {
 namespace dvp {
 namespace {
 
-using testing::TestIntrinsics;
-using testing::TranslatedCamera;
-
 constexpr int kWidth = 128, kHeight = 96;
 
 struct SphereOnTable {
@@ -84,18 +81,13 @@ struct SphereOnTable {
   }
 
   explicit SphereOnTable(float amplitude = 0.35f) : sphere_amplitude(amplitude) {
-    K = TestIntrinsics(kWidth, kHeight);
+    K = testing::TestIntrinsics(kWidth, kHeight);
     ref = Render(Rigid(), K, &ref_depth, &ref_what);
-    for (Vec3 c : {MakeVec3(-0.3f, 0, 0), MakeVec3(0.3f, 0.05f, 0), MakeVec3(0, -0.25f, 0),
-                   MakeVec3(0.15f, 0.2f, 0)}) {
-      PassSource s;
-      s.K = K;
-      s.src_from_ref = TranslatedCamera(c);
-      s.ref_from_src = TranslatedCamera(-c);
-      srcs.push_back(Render(s.src_from_ref, K, nullptr, nullptr));
-      sources.push_back(s);
-    }
-    for (size_t j = 0; j < sources.size(); ++j) sources[j].image = &srcs[j];
+    sources = testing::RenderedSources(K,
+                              {MakeVec3(-0.3f, 0, 0), MakeVec3(0.3f, 0.05f, 0),
+                               MakeVec3(0, -0.25f, 0), MakeVec3(0.15f, 0.2f, 0)},
+                              [&](const Rigid& T) { return Render(T, K, nullptr, nullptr); },
+                              &srcs);
     labels = ref_what;
     problem = testing::LabelledProblem(&ref, K, sources, &labels, 1.0f, 6.0f);
   }

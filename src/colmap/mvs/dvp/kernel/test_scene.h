@@ -49,6 +49,34 @@ inline Rigid TranslatedCamera(Vec3 centre) {
   return r;
 }
 
+// The pose of a camera at `centre` (TranslatedCamera) both ways, as a
+// pass's source (PassSource) or the kernel's view of it (SourceView) has
+// it; its image is the caller's.
+template <typename Source>
+Source TranslatedSource(const Intrinsics& K, Vec3 centre) {
+  Source s;
+  s.K = K;
+  s.src_from_ref = TranslatedCamera(centre);
+  s.ref_from_src = TranslatedCamera(-centre);
+  return s;
+}
+
+// Pass sources from cameras at `centres`, each with the image that
+// `render(cam_from_ref)` gives; the images are kept in *images, which the
+// sources point into.
+template <typename Render>
+std::vector<PassSource> RenderedSources(const Intrinsics& K, const std::vector<Vec3>& centres,
+                                        const Render& render, std::vector<HostImage>* images) {
+  std::vector<PassSource> sources;
+  images->clear();
+  for (const Vec3& c : centres) {
+    sources.push_back(TranslatedSource<PassSource>(K, c));
+    images->push_back(render(sources.back().src_from_ref));
+  }
+  for (size_t j = 0; j < sources.size(); ++j) sources[j].image = &(*images)[j];
+  return sources;
+}
+
 // Renders the plane as seen by a camera with cam_from_ref `T`; pixels whose
 // ray misses the plane get 0.
 inline HostImage RenderPlane(const TexturedPlane& plane, const Intrinsics& K, const Rigid& T,
@@ -78,6 +106,36 @@ inline HostImage RenderPlane(const TexturedPlane& plane, const Intrinsics& K, co
   }
   return img;
 }
+
+// The kernel's view of `plane` from the reference camera (TestIntrinsics)
+// and source cameras at `centres`: a PassContext over the images this
+// object renders and holds. Not copyable: the context points into it.
+struct PlaneScene {
+  PlaneScene(const TexturedPlane& plane, int width, int height, const std::vector<Vec3>& centres)
+      : width(width), height(height), K(TestIntrinsics(width, height)) {
+    ref = RenderPlane(plane, K, Rigid(), width, height);
+    for (const Vec3& c : centres) {
+      views.push_back(TranslatedSource<SourceView>(K, c));
+      srcs.push_back(RenderPlane(plane, K, views.back().src_from_ref, width, height));
+    }
+    for (size_t j = 0; j < views.size(); ++j) {
+      views[j].image = ImageView{srcs[j].data.data(), width, height};
+    }
+    ctx.ref = ImageView{ref.data.data(), width, height};
+    ctx.K = K;
+    ctx.views = views.data();
+    ctx.num_views = static_cast<int>(views.size());
+  }
+  PlaneScene(const PlaneScene&) = delete;
+  PlaneScene& operator=(const PlaneScene&) = delete;
+
+  int width, height;
+  Intrinsics K;
+  HostImage ref;
+  std::vector<HostImage> srcs;
+  std::vector<SourceView> views;
+  PassContext ctx;
+};
 
 // Where `front` is in front of `back` (or `back` is missing), front's
 // pixel; elsewhere back's. Both come with their depths.
