@@ -46,6 +46,12 @@ struct PassProblem {
   KernelParams params;
 };
 
+// Throws std::invalid_argument when a per-pixel input of the problem (the
+// initial planes unless random_init, the area planes, the prior's inverse
+// depth) does not have the reference image's size. Both backends check
+// before they copy anything.
+void CheckPassInputSizes(const PassProblem& problem);
+
 struct PassResult {
   std::vector<Plane> planes;
   std::vector<float> costs;

@@ -35,64 +35,22 @@ ImageView PadImage(const HostImage& image, std::vector<float>* padded) {
 class CpuExecutor {
  public:
   CpuExecutor(const PassProblem& problem, int num_threads) : num_threads_(num_threads) {
+    CheckPassInputSizes(problem);
     const HostImage& ref = *problem.ref_image;
     width_ = ref.width;
     height_ = ref.height;
-    const size_t n = static_cast<size_t>(width_) * height_;
-    planes_.resize(n);
-    if (!problem.random_init && problem.init_planes != nullptr) {
-      if (problem.init_planes->size() != n) throw std::invalid_argument("init planes size");
-      planes_ = *problem.init_planes;
-    }
-    costs_.assign(n, kMaxCost);
-    masks_.assign(n, 0);
-    reliable_.assign(n, 1);
-    anchors_.assign(n * 2 * kNumAnchors, 0);
-    anchor_masks_.assign(n * kNumAnchors, 0);
-    num_anchors_.assign(n, 0);
-    anchor_planes_.assign(n, Plane());
-    for (auto& p : anchor_planes_) p.depth = -1;
-    depth_.assign(n, 0);
-
-    views_.resize(problem.sources.size());
-    padded_images_.resize(problem.sources.size());
-    for (size_t j = 0; j < problem.sources.size(); ++j) {
-      const PassSource& s = problem.sources[j];
-      SourceView& v = views_[j];
-      v.image = ImageView{s.image->data.data(), s.image->width, s.image->height};
-      v.padded_image = PadImage(*s.image, &padded_images_[j]);
-      v.K = s.K;
-      v.src_from_ref = s.src_from_ref;
-      v.ref_from_src = s.ref_from_src;
-      if (s.depth != nullptr && !s.depth->Empty()) {
-        v.depth = ImageView{s.depth->data.data(), s.depth->width, s.depth->height};
-      }
-    }
+    AllocateState(problem);
+    BindSources(problem.sources);
     ctx_.ref = ImageView{ref.data.data(), ref.width, ref.height};
     ctx_.K = problem.K;
-    ctx_.views = views_.data();
-    ctx_.num_views = static_cast<int>(views_.size());
-    ctx_.state.planes = planes_.data();
-    ctx_.state.costs = costs_.data();
-    ctx_.state.view_masks = masks_.data();
-    ctx_.state.reliable = reliable_.data();
-    ctx_.state.anchors = anchors_.data();
-    ctx_.state.anchor_masks = anchor_masks_.data();
-    ctx_.state.num_anchors = num_anchors_.data();
-    ctx_.state.anchor_planes = anchor_planes_.data();
+    BindState();
     if (problem.labels != nullptr && !problem.labels->Empty()) {
       ctx_.state.labels = problem.labels->data.data();
     }
     if (problem.area_planes != nullptr && !problem.area_planes->empty()) {
-      if (problem.area_planes->size() != static_cast<size_t>(ref.width) * ref.height) {
-        throw std::invalid_argument("area planes size");
-      }
       ctx_.state.area_planes = problem.area_planes->data();
     }
     if (problem.prior_inverse_depth != nullptr && !problem.prior_inverse_depth->Empty()) {
-      if (problem.prior_inverse_depth->data.size() != static_cast<size_t>(ref.width) * ref.height) {
-        throw std::invalid_argument("prior inverse depth size");
-      }
       ctx_.state.prior_inverse_depth = problem.prior_inverse_depth->data.data();
     }
   }
@@ -138,6 +96,54 @@ class CpuExecutor {
   }
 
  private:
+  // The per-pixel state at its start: the initial planes (unless random),
+  // no cost, view, anchor or anchor plane yet, every pixel reliable.
+  void AllocateState(const PassProblem& problem) {
+    const size_t n = static_cast<size_t>(width_) * height_;
+    planes_.resize(n);
+    if (!problem.random_init && problem.init_planes != nullptr) planes_ = *problem.init_planes;
+    costs_.assign(n, kMaxCost);
+    masks_.assign(n, 0);
+    reliable_.assign(n, 1);
+    anchors_.assign(n * 2 * kNumAnchors, 0);
+    anchor_masks_.assign(n * kNumAnchors, 0);
+    num_anchors_.assign(n, 0);
+    anchor_planes_.assign(n, Plane());
+    for (auto& p : anchor_planes_) p.depth = -1;
+    depth_.assign(n, 0);
+  }
+
+  // The sources' views over the problem's images, with their padded copies.
+  void BindSources(const std::vector<PassSource>& sources) {
+    views_.resize(sources.size());
+    padded_images_.resize(sources.size());
+    for (size_t j = 0; j < sources.size(); ++j) {
+      const PassSource& s = sources[j];
+      SourceView& v = views_[j];
+      v.image = ImageView{s.image->data.data(), s.image->width, s.image->height};
+      v.padded_image = PadImage(*s.image, &padded_images_[j]);
+      v.K = s.K;
+      v.src_from_ref = s.src_from_ref;
+      v.ref_from_src = s.ref_from_src;
+      if (s.depth != nullptr && !s.depth->Empty()) {
+        v.depth = ImageView{s.depth->data.data(), s.depth->width, s.depth->height};
+      }
+    }
+    ctx_.views = views_.data();
+    ctx_.num_views = static_cast<int>(views_.size());
+  }
+
+  void BindState() {
+    ctx_.state.planes = planes_.data();
+    ctx_.state.costs = costs_.data();
+    ctx_.state.view_masks = masks_.data();
+    ctx_.state.reliable = reliable_.data();
+    ctx_.state.anchors = anchors_.data();
+    ctx_.state.anchor_masks = anchor_masks_.data();
+    ctx_.state.num_anchors = num_anchors_.data();
+    ctx_.state.anchor_planes = anchor_planes_.data();
+  }
+
   template <class F>
   void ForAllPixels(F f) {
 #pragma omp parallel for schedule(dynamic, 2) num_threads(num_threads_)

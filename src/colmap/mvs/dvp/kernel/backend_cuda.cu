@@ -145,6 +145,7 @@ __global__ void FilterKernel(PassContext ctx, float* depth) {
 class CudaExecutor {
  public:
   explicit CudaExecutor(const PassProblem& problem) {
+    CheckPassInputSizes(problem);
     size_t free_bytes = 0, total_bytes = 0;
     Check(cudaMemGetInfo(&free_bytes, &total_bytes), "cudaMemGetInfo");
     CheckPassFits(PassDeviceBytes(problem), free_bytes);
@@ -154,83 +155,12 @@ class CudaExecutor {
     const size_t n = static_cast<size_t>(width_) * height_;
     ref_.Allocate(n);
     ref_.Upload(ref.data.data(), n);
-    planes_.Allocate(n);
-    if (!problem.random_init && problem.init_planes != nullptr) {
-      if (problem.init_planes->size() != n) throw std::invalid_argument("init planes size");
-      planes_.Upload(problem.init_planes->data(), n);
-    } else {
-      planes_.Fill(Plane());
-    }
-    costs_.Allocate(n);
-    masks_.Allocate(n);
-    masks_.Fill(0u);
-    reliable_.Allocate(n);
-    reliable_.Fill(1);
-    anchors_.Allocate(n * 2 * kNumAnchors);
-    anchor_masks_.Allocate(n * kNumAnchors);
-    num_anchors_.Allocate(n);
-    num_anchors_.Fill(0);
-    anchor_planes_.Allocate(n);
-    Plane none;
-    none.depth = -1;
-    anchor_planes_.Fill(none);
-    depth_.Allocate(n);
-    if (problem.labels != nullptr && !problem.labels->Empty()) {
-      labels_.Allocate(n);
-      labels_.Upload(problem.labels->data.data(), n);
-      ctx_.state.labels = labels_.get();
-    }
-    if (problem.area_planes != nullptr && !problem.area_planes->empty()) {
-      if (problem.area_planes->size() != n) throw std::invalid_argument("area planes size");
-      area_planes_.Allocate(n);
-      area_planes_.Upload(problem.area_planes->data(), n);
-      ctx_.state.area_planes = area_planes_.get();
-    }
-    if (problem.prior_inverse_depth != nullptr && !problem.prior_inverse_depth->Empty()) {
-      if (problem.prior_inverse_depth->data.size() != n) {
-        throw std::invalid_argument("prior inverse depth size");
-      }
-      prior_inverse_depth_.Allocate(n);
-      prior_inverse_depth_.Upload(problem.prior_inverse_depth->data.data(), n);
-      ctx_.state.prior_inverse_depth = prior_inverse_depth_.get();
-    }
-
-    const size_t num_views = problem.sources.size();
-    src_images_.resize(num_views);
-    src_depths_.resize(num_views);
-    std::vector<SourceView> views(num_views);
-    for (size_t j = 0; j < num_views; ++j) {
-      const PassSource& s = problem.sources[j];
-      const size_t ns = static_cast<size_t>(s.image->width) * s.image->height;
-      src_images_[j] = std::make_unique<DeviceBuffer<float>>(ns);
-      src_images_[j]->Upload(s.image->data.data(), ns);
-      SourceView& v = views[j];
-      v.image = ImageView{src_images_[j]->get(), s.image->width, s.image->height};
-      v.K = s.K;
-      v.src_from_ref = s.src_from_ref;
-      v.ref_from_src = s.ref_from_src;
-      if (s.depth != nullptr && !s.depth->Empty()) {
-        const size_t nd = static_cast<size_t>(s.depth->width) * s.depth->height;
-        src_depths_[j] = std::make_unique<DeviceBuffer<float>>(nd);
-        src_depths_[j]->Upload(s.depth->data.data(), nd);
-        v.depth = ImageView{src_depths_[j]->get(), s.depth->width, s.depth->height};
-      }
-    }
-    views_.Allocate(num_views);
-    views_.Upload(views.data(), num_views);
-
+    AllocateState(problem, n);
+    UploadPriors(problem, n);
+    UploadSources(problem.sources);
     ctx_.ref = ImageView{ref_.get(), width_, height_};
     ctx_.K = problem.K;
-    ctx_.views = views_.get();
-    ctx_.num_views = static_cast<int>(num_views);
-    ctx_.state.planes = planes_.get();
-    ctx_.state.costs = costs_.get();
-    ctx_.state.view_masks = masks_.get();
-    ctx_.state.reliable = reliable_.get();
-    ctx_.state.anchors = anchors_.get();
-    ctx_.state.anchor_masks = anchor_masks_.get();
-    ctx_.state.num_anchors = num_anchors_.get();
-    ctx_.state.anchor_planes = anchor_planes_.get();
+    BindState();
   }
 
   void Init(const KernelParams& params, bool random_init) {
@@ -292,6 +222,90 @@ class CudaExecutor {
   }
 
  private:
+  // The per-pixel state at its start: the initial planes (unless random),
+  // no view, anchor or anchor plane yet, every pixel reliable.
+  void AllocateState(const PassProblem& problem, size_t n) {
+    planes_.Allocate(n);
+    if (!problem.random_init && problem.init_planes != nullptr) {
+      planes_.Upload(problem.init_planes->data(), n);
+    } else {
+      planes_.Fill(Plane());
+    }
+    costs_.Allocate(n);
+    masks_.Allocate(n);
+    masks_.Fill(0u);
+    reliable_.Allocate(n);
+    reliable_.Fill(1);
+    anchors_.Allocate(n * 2 * kNumAnchors);
+    anchor_masks_.Allocate(n * kNumAnchors);
+    num_anchors_.Allocate(n);
+    num_anchors_.Fill(0);
+    anchor_planes_.Allocate(n);
+    Plane none;
+    none.depth = -1;
+    anchor_planes_.Fill(none);
+    depth_.Allocate(n);
+  }
+
+  // The prior's maps the problem has: labels, area planes, inverse depth.
+  void UploadPriors(const PassProblem& problem, size_t n) {
+    if (problem.labels != nullptr && !problem.labels->Empty()) {
+      labels_.Allocate(n);
+      labels_.Upload(problem.labels->data.data(), n);
+      ctx_.state.labels = labels_.get();
+    }
+    if (problem.area_planes != nullptr && !problem.area_planes->empty()) {
+      area_planes_.Allocate(n);
+      area_planes_.Upload(problem.area_planes->data(), n);
+      ctx_.state.area_planes = area_planes_.get();
+    }
+    if (problem.prior_inverse_depth != nullptr && !problem.prior_inverse_depth->Empty()) {
+      prior_inverse_depth_.Allocate(n);
+      prior_inverse_depth_.Upload(problem.prior_inverse_depth->data.data(), n);
+      ctx_.state.prior_inverse_depth = prior_inverse_depth_.get();
+    }
+  }
+
+  // The sources' images and depths on the device, and their views.
+  void UploadSources(const std::vector<PassSource>& sources) {
+    const size_t num_views = sources.size();
+    src_images_.resize(num_views);
+    src_depths_.resize(num_views);
+    std::vector<SourceView> views(num_views);
+    for (size_t j = 0; j < num_views; ++j) {
+      const PassSource& s = sources[j];
+      const size_t ns = static_cast<size_t>(s.image->width) * s.image->height;
+      src_images_[j] = std::make_unique<DeviceBuffer<float>>(ns);
+      src_images_[j]->Upload(s.image->data.data(), ns);
+      SourceView& v = views[j];
+      v.image = ImageView{src_images_[j]->get(), s.image->width, s.image->height};
+      v.K = s.K;
+      v.src_from_ref = s.src_from_ref;
+      v.ref_from_src = s.ref_from_src;
+      if (s.depth != nullptr && !s.depth->Empty()) {
+        const size_t nd = static_cast<size_t>(s.depth->width) * s.depth->height;
+        src_depths_[j] = std::make_unique<DeviceBuffer<float>>(nd);
+        src_depths_[j]->Upload(s.depth->data.data(), nd);
+        v.depth = ImageView{src_depths_[j]->get(), s.depth->width, s.depth->height};
+      }
+    }
+    views_.Allocate(num_views);
+    views_.Upload(views.data(), num_views);
+    ctx_.views = views_.get();
+    ctx_.num_views = static_cast<int>(num_views);
+  }
+
+  void BindState() {
+    ctx_.state.planes = planes_.get();
+    ctx_.state.costs = costs_.get();
+    ctx_.state.view_masks = masks_.get();
+    ctx_.state.reliable = reliable_.get();
+    ctx_.state.anchors = anchors_.get();
+    ctx_.state.anchor_masks = anchor_masks_.get();
+    ctx_.state.num_anchors = num_anchors_.get();
+    ctx_.state.anchor_planes = anchor_planes_.get();
+  }
+
   dim3 Block() const { return dim3(kBlockX, kBlockY); }
   dim3 Grid(int columns) const {
     return dim3((columns + kBlockX - 1) / kBlockX, (height_ + kBlockY - 1) / kBlockY);
