@@ -456,25 +456,24 @@ void RefineAlignment(const std::vector<std::pair<double, double>>& samples,
   }
 }
 
-}  // namespace
-
-Alignment AlignToPoints(const Grid<float>& inverse_depth,
-                        const std::vector<DepthObservation>& points,
-                        const int min_points,
-                        const double inlier_threshold,
-                        const int iterations) {
-  // Pairs (map value, target inverse depth).
+// Pairs (map value, target inverse depth) of the points with depth whose
+// map value is finite.
+std::vector<std::pair<double, double>> AlignmentSamples(
+    const Grid<float>& inverse_depth, const std::vector<DepthObservation>& points) {
   std::vector<std::pair<double, double>> samples;
   for (const DepthObservation& point : points) {
     if (!(point.depth > 0)) continue;
-    const float value =
-        SampleBilinear(inverse_depth, point.x - 0.5, point.y - 0.5);
+    const float value = SampleBilinear(inverse_depth, point.x - 0.5, point.y - 0.5);
     if (std::isfinite(value)) samples.emplace_back(value, 1.0 / point.depth);
   }
-  Alignment result;
-  result.num_points = static_cast<int>(samples.size());
-  if (result.num_points < std::max(2, min_points)) return result;
+  return samples;
+}
 
+// RANSAC over pairs of samples (a fixed seed: the same alignment every
+// run): the positive scale and shift with the most inliers. Returns their
+// number, -1 when no pair gave a positive scale.
+int RansacAlignment(const std::vector<std::pair<double, double>>& samples,
+                    double inlier_threshold, int iterations, double* best_s, double* best_t) {
   const auto count_inliers = [&](double s, double t) {
     int count = 0;
     for (const auto& sample : samples) {
@@ -482,11 +481,8 @@ Alignment AlignToPoints(const Grid<float>& inverse_depth,
     }
     return count;
   };
-
   std::mt19937 rng(12345);
   std::uniform_int_distribution<size_t> pick(0, samples.size() - 1);
-  double best_s = 0;
-  double best_t = 0;
   int best_count = -1;
   for (int it = 0; it < iterations; ++it) {
     const auto& a = samples[pick(rng)];
@@ -498,12 +494,27 @@ Alignment AlignToPoints(const Grid<float>& inverse_depth,
     const int count = count_inliers(s, t);
     if (count > best_count) {
       best_count = count;
-      best_s = s;
-      best_t = t;
+      *best_s = s;
+      *best_t = t;
     }
   }
-  if (best_count < 2) return result;
+  return best_count;
+}
 
+}  // namespace
+
+Alignment AlignToPoints(const Grid<float>& inverse_depth,
+                        const std::vector<DepthObservation>& points,
+                        const int min_points,
+                        const double inlier_threshold,
+                        const int iterations) {
+  const std::vector<std::pair<double, double>> samples = AlignmentSamples(inverse_depth, points);
+  Alignment result;
+  result.num_points = static_cast<int>(samples.size());
+  if (result.num_points < std::max(2, min_points)) return result;
+  double best_s = 0;
+  double best_t = 0;
+  if (RansacAlignment(samples, inlier_threshold, iterations, &best_s, &best_t) < 2) return result;
   RefineAlignment(samples, inlier_threshold, &best_s, &best_t);
 
   std::vector<double> residuals;

@@ -454,95 +454,135 @@ std::vector<std::string> ReasonsToCompute(const Workspace& workspace,
   return reasons;
 }
 
+// The locks a run holds: the workspace's, and a shard's own. A shard
+// shares the workspace's lock with the other shards; it leaves the
+// temporaries alone, since their writers may run on other hosts.
+class RunLocks {
+ public:
+  RunLocks(const std::string& workspace_path, const ShardSelection& selection)
+      : prefix_((fs::path(workspace_path) / "stereo" / ".dvp_prior_extractor").string()),
+        workspace_(prefix_ + ".lock", "dvp_prior_extractor",
+                   selection.All() ? LockMode::kExclusive : LockMode::kShared) {
+    if (!selection.All()) {
+      shard_ = std::make_unique<ProcessLock>(selection.LockFileName(prefix_),
+                                             "dvp_prior_extractor of " + selection.Describe());
+    }
+  }
+
+ private:
+  const std::string prefix_;
+  const ProcessLock workspace_;
+  std::unique_ptr<ProcessLock> shard_;
+};
+
+// The cross-view refits of the images still to compute (a finished run
+// resumed reads no map); their neighbours' maps are read whether finished
+// or not. None without monocular maps or with the refit off.
+std::unordered_map<image_t, CrossViewFit> PendingCrossViewFits(
+    const Workspace& workspace, const Reconstruction& reconstruction,
+    const std::vector<image_t>& image_ids, const std::vector<std::string>& reasons,
+    const DvpPriorOptions& options) {
+  if (!workspace.use_mono || options.CrossViewWeight() <= 0) return {};
+  std::vector<image_t> pending;
+  for (size_t k = 0; k < image_ids.size(); ++k) {
+    if (!reasons[k].empty()) pending.push_back(image_ids[k]);
+  }
+  if (pending.empty()) return {};
+  return CrossViewFits(workspace, reconstruction, pending, options);
+}
+
+// What the images of a run share while the pool computes their priors.
+class PriorRun {
+ public:
+  PriorRun(const Workspace& workspace, const Reconstruction& reconstruction,
+           const DvpPriorOptions& options,
+           const std::unordered_map<image_t, CrossViewFit>& cross_view_fits)
+      : workspace_(workspace),
+        reconstruction_(reconstruction),
+        options_(options),
+        cross_view_fits_(cross_view_fits) {}
+
+  // Computes and writes the prior of one image unless `reason` (to compute
+  // it, ReasonsToCompute) is empty; logs its progress line. A failure is
+  // the image's own: it goes to the summary.
+  void Process(image_t image_id, const std::string& reason) {
+    const Image& image = reconstruction_.Image(image_id);
+    const std::string& name = image.Name();
+    if (reason.empty()) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++summary.num_skipped;
+      LOG(INFO) << Progress(name) << "done earlier, skipped";
+      return;
+    }
+    if (!options_.overwrite && AnyOutputExists(workspace_.priors_dir, name)) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      LOG(WARNING) << "Image " << name << ": " << reason << "; recomputing its prior.";
+    }
+    Timer timer;
+    timer.Start();
+    try {
+      ImagePriorInput input = LoadImageInput(workspace_, reconstruction_, image);
+      const auto fit = cross_view_fits_.find(image_id);
+      if (fit != cross_view_fits_.end()) input.cross_view = fit->second;
+      const ImagePrior prior = ComputeImagePrior(input, options_);
+      WriteImagePrior(workspace_.priors_dir, name, prior, input.gray, options_.write_previews);
+      const std::string line = DescribePrior(input, prior);
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++summary.num_written;
+      LOG(INFO) << Progress(name) << line << " in " << std::fixed << std::setprecision(1)
+                << timer.ElapsedSeconds() << " s";
+      if (!prior.warning.empty()) {
+        LOG(WARNING) << "Image " << name << ": " << prior.warning << ".";
+      }
+    } catch (const std::exception& error) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      summary.failed.push_back(name + ": " + error.what());
+      LOG(ERROR) << Progress(name) << "FAILED, nothing written: " << error.what();
+    }
+  }
+
+  PriorExtractionSummary summary;  // written under the mutex
+
+ private:
+  // "[finished/total] name: ", counting this image as finished.
+  std::string Progress(const std::string& name) {
+    return "[" + std::to_string(++finished_) + "/" + std::to_string(summary.num_images) + "] " +
+           name + ": ";
+  }
+
+  const Workspace& workspace_;
+  const Reconstruction& reconstruction_;
+  const DvpPriorOptions& options_;
+  const std::unordered_map<image_t, CrossViewFit>& cross_view_fits_;
+  std::mutex mutex_;
+  std::atomic<int> finished_{0};
+};
+
 }  // namespace
 
 PriorExtractionSummary DvpPriorExtractor::Run() {
   THROW_CHECK(options_.Check()) << "Invalid DvpPriors options.";
   const Workspace workspace = OpenWorkspace(options_, workspace_path_);
   const ShardSelection selection = options_.Selection();
-  const std::string lock_prefix =
-      (fs::path(workspace_path_) / "stereo" / ".dvp_prior_extractor").string();
-  // A shard shares the workspace's lock with the other shards; it leaves the
-  // temporaries alone, since their writers may run on other hosts.
-  const ProcessLock lock(lock_prefix + ".lock", "dvp_prior_extractor",
-                         selection.All() ? LockMode::kExclusive : LockMode::kShared);
-  std::unique_ptr<ProcessLock> shard_lock;
-  if (!selection.All()) {
-    shard_lock = std::make_unique<ProcessLock>(selection.LockFileName(lock_prefix),
-                                               "dvp_prior_extractor of " + selection.Describe());
-  }
+  const RunLocks locks(workspace_path_, selection);
   CheckWritableDir(workspace.priors_dir);
   if (selection.All()) RemoveStaleTemporaries(workspace.priors_dir);
   const Reconstruction reconstruction =
       ReadSparseModel((fs::path(workspace_path_) / "sparse").string());
   const std::vector<image_t> image_ids = SelectImages(reconstruction, selection);
-
   const std::vector<std::string> reasons =
       ReasonsToCompute(workspace, reconstruction, image_ids, options_);
+  const std::unordered_map<image_t, CrossViewFit> cross_view_fits =
+      PendingCrossViewFits(workspace, reconstruction, image_ids, reasons, options_);
 
-  // Only the images still to compute (a finished run resumed reads no map);
-  // their neighbours' maps are read whether finished or not.
-  std::unordered_map<image_t, CrossViewFit> cross_view_fits;
-  if (workspace.use_mono && options_.CrossViewWeight() > 0) {
-    std::vector<image_t> pending;
-    for (size_t k = 0; k < image_ids.size(); ++k) {
-      if (!reasons[k].empty()) pending.push_back(image_ids[k]);
-    }
-    if (!pending.empty()) {
-      cross_view_fits = CrossViewFits(workspace, reconstruction, pending, options_);
-    }
-  }
-
-  PriorExtractionSummary summary;
-  summary.num_images = static_cast<int>(image_ids.size());
-  std::mutex mutex;
-  std::atomic<int> finished(0);
-  const auto process = [&](const size_t k) {
-    const image_t image_id = image_ids[k];
-    const Image& image = reconstruction.Image(image_id);
-    const std::string& name = image.Name();
-    const auto progress = [&]() {
-      return "[" + std::to_string(++finished) + "/" +
-             std::to_string(summary.num_images) + "] " + name + ": ";
-    };
-    if (reasons[k].empty()) {
-      std::lock_guard<std::mutex> lock(mutex);
-      ++summary.num_skipped;
-      LOG(INFO) << progress() << "done earlier, skipped";
-      return;
-    }
-    if (!options_.overwrite && AnyOutputExists(workspace.priors_dir, name)) {
-      std::lock_guard<std::mutex> lock(mutex);
-      LOG(WARNING) << "Image " << name << ": " << reasons[k] << "; recomputing its prior.";
-    }
-    Timer timer;
-    timer.Start();
-    try {
-      ImagePriorInput input = LoadImageInput(workspace, reconstruction, image);
-      const auto fit = cross_view_fits.find(image_id);
-      if (fit != cross_view_fits.end()) input.cross_view = fit->second;
-      const ImagePrior prior = ComputeImagePrior(input, options_);
-      WriteImagePrior(workspace.priors_dir, name, prior, input.gray,
-                      options_.write_previews);
-      const std::string line = DescribePrior(input, prior);
-      std::lock_guard<std::mutex> lock(mutex);
-      ++summary.num_written;
-      LOG(INFO) << progress() << line << " in " << std::fixed
-                << std::setprecision(1) << timer.ElapsedSeconds() << " s";
-      if (!prior.warning.empty()) {
-        LOG(WARNING) << "Image " << name << ": " << prior.warning << ".";
-      }
-    } catch (const std::exception& error) {
-      std::lock_guard<std::mutex> lock(mutex);
-      summary.failed.push_back(name + ": " + error.what());
-      LOG(ERROR) << progress() << "FAILED, nothing written: " << error.what();
-    }
-  };
-
+  PriorRun run(workspace, reconstruction, options_, cross_view_fits);
+  run.summary.num_images = static_cast<int>(image_ids.size());
   ThreadPool pool(GetEffectiveNumThreads(options_.num_threads));
-  for (size_t k = 0; k < image_ids.size(); ++k) pool.AddTask(process, k);
+  for (size_t k = 0; k < image_ids.size(); ++k) {
+    pool.AddTask([&, k]() { run.Process(image_ids[k], reasons[k]); });
+  }
   pool.Wait();
-  return summary;
+  return run.summary;
 }
 
 }  // namespace dvp

@@ -139,44 +139,46 @@ bool ClusterNormals(const std::vector<Eigen::Vector3d>& normals, const std::vect
   return true;
 }
 
-}  // namespace
-
-bool OrientationPartition(const std::vector<int>& pixels,
-                          const Grid<float>& w,
-                          const PinholeIntrinsics& intrinsics,
-                          std::vector<uint8_t>* classes) {
-  const int width = w.width;
-  const int block = std::clamp(
-      static_cast<int>(std::lround(std::sqrt(pixels.size() / 100.0))), 6, 32);
-  std::map<std::pair<int, int>, std::vector<int>> blocks;
-  for (const int p : pixels) {
-    blocks[{(p % width) / block, (p / width) / block}].push_back(p);
-  }
+// The normals of the square blocks of a region (block x block pixels, keyed
+// by block column and row) whose pixels mostly lie in the region and have
+// depth, weighted by those pixels.
+struct BlockNormals {
   std::vector<std::pair<int, int>> keys;
   std::vector<Eigen::Vector3d> normals;
   std::vector<double> weights;
+};
+
+BlockNormals FitBlockNormals(const std::vector<int>& pixels, const Grid<float>& w,
+                             const PinholeIntrinsics& intrinsics, int block) {
+  std::map<std::pair<int, int>, std::vector<int>> blocks;
+  for (const int p : pixels) {
+    blocks[{(p % w.width) / block, (p / w.width) / block}].push_back(p);
+  }
+  BlockNormals out;
   for (const auto& [key, members] : blocks) {
     // Blocks mostly outside the region see too little of it.
     if (members.size() < static_cast<size_t>(block * block / 2)) continue;
     const RegionPlane plane = FitPlaneLeastSquares(w, members);
     if (!plane.valid || plane.num_valid < block * block / 2) continue;
-    keys.push_back(key);
-    normals.push_back(plane.Normal(intrinsics));
-    weights.push_back(plane.num_valid);
+    out.keys.push_back(key);
+    out.normals.push_back(plane.Normal(intrinsics));
+    out.weights.push_back(plane.num_valid);
   }
-  if (normals.size() < 2) return false;
+  return out;
+}
 
-  std::vector<uint8_t> assignment;
-  if (!ClusterNormals(normals, weights, &assignment)) return false;
-
-  std::map<std::pair<int, int>, uint8_t> block_class;
-  for (size_t i = 0; i < keys.size(); ++i) block_class[keys[i]] = assignment[i];
+// Each pixel's class by its block's cluster (2: a skipped block), and
+// whether it lies near the border between the clusters: in or beside a
+// block of the other cluster, or in a skipped block.
+void ClassifyByBlocks(const std::vector<int>& pixels, int width, int block,
+                      const std::map<std::pair<int, int>, uint8_t>& block_class,
+                      std::vector<uint8_t>* classes, std::vector<char>* near_border) {
   const auto class_of = [&](int bx, int by) -> int {
     const auto it = block_class.find({bx, by});
     return it == block_class.end() ? 2 : it->second;
   };
   classes->assign(pixels.size(), 2);
-  std::vector<char> near_border(pixels.size(), 0);
+  near_border->assign(pixels.size(), 0);
   for (size_t i = 0; i < pixels.size(); ++i) {
     const int bx = (pixels[i] % width) / block;
     const int by = (pixels[i] / width) / block;
@@ -185,14 +187,19 @@ bool OrientationPartition(const std::vector<int>& pixels,
     for (int dy = -1; dy <= 1 && c != 2; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
         const int other = class_of(bx + dx, by + dy);
-        if (other != 2 && other != c) near_border[i] = 1;
+        if (other != 2 && other != c) (*near_border)[i] = 1;
       }
     }
-    if (c == 2) near_border[i] = 1;
+    if (c == 2) (*near_border)[i] = 1;
   }
-  // Blocks decide far from the border between the clusters, whatever a
-  // bent plane's residual says there; near it (and in skipped blocks) the
-  // residuals to the two clusters' planes decide, pixel by pixel.
+}
+
+// Blocks decide far from the border between the clusters, whatever a bent
+// plane's residual says there; near it (and in skipped blocks) the
+// residuals to the two clusters' planes decide, pixel by pixel. False when
+// a cluster has too few pixels far from the border for a plane.
+bool ResolveNearBorder(const std::vector<int>& pixels, const Grid<float>& w,
+                       const std::vector<char>& near_border, std::vector<uint8_t>* classes) {
   std::vector<int> members[2];
   for (size_t i = 0; i < pixels.size(); ++i) {
     if ((*classes)[i] != 2 && !near_border[i]) {
@@ -211,13 +218,33 @@ bool OrientationPartition(const std::vector<int>& pixels,
       (*classes)[i] = 2;
       continue;
     }
-    const double x = p % width;
-    const double y = p / width;
+    const double x = p % w.width;
+    const double y = p / w.width;
     const double ra = std::abs(value - plane_a.InverseDepthAt(x, y));
     const double rb = std::abs(value - plane_b.InverseDepthAt(x, y));
     (*classes)[i] = ra <= rb ? 0 : 1;
   }
-  SmoothPartition(pixels, width, classes);
+  return true;
+}
+
+}  // namespace
+
+bool OrientationPartition(const std::vector<int>& pixels,
+                          const Grid<float>& w,
+                          const PinholeIntrinsics& intrinsics,
+                          std::vector<uint8_t>* classes) {
+  const int block = std::clamp(
+      static_cast<int>(std::lround(std::sqrt(pixels.size() / 100.0))), 6, 32);
+  const BlockNormals blocks = FitBlockNormals(pixels, w, intrinsics, block);
+  if (blocks.normals.size() < 2) return false;
+  std::vector<uint8_t> assignment;
+  if (!ClusterNormals(blocks.normals, blocks.weights, &assignment)) return false;
+  std::map<std::pair<int, int>, uint8_t> block_class;
+  for (size_t i = 0; i < blocks.keys.size(); ++i) block_class[blocks.keys[i]] = assignment[i];
+  std::vector<char> near_border;
+  ClassifyByBlocks(pixels, w.width, block, block_class, classes, &near_border);
+  if (!ResolveNearBorder(pixels, w, near_border, classes)) return false;
+  SmoothPartition(pixels, w.width, classes);
   return true;
 }
 

@@ -17,23 +17,22 @@ namespace dvp {
 
 namespace {
 
+std::string Where(const std::string& path, int line) {
+  return path + ":" + std::to_string(line) + ": ";
+}
+
 int ImageIdx(const StereoModel& model, const std::string& name, const std::string& path,
              int line) {
   // Before the lookup, which would only say that the model lacks the name
   // (the sparse readers refuse such names in the model itself).
   const std::string unsafe = UnsafeImageNameReason(name);
   if (!unsafe.empty()) {
-    throw std::runtime_error(path + ":" + std::to_string(line) + ": " +
-                             UnsafeImageNameMessage(name, unsafe));
+    throw std::runtime_error(Where(path, line) + UnsafeImageNameMessage(name, unsafe));
   }
   const int idx = model.FindImage(name);
   if (idx >= 0) return idx;
-  throw std::runtime_error(path + ":" + std::to_string(line) + ": image '" + name +
+  throw std::runtime_error(Where(path, line) + "image '" + name +
                            "' is not in the sparse model (sparse/images.*).");
-}
-
-std::string Where(const std::string& path, int line) {
-  return path + ":" + std::to_string(line) + ": ";
 }
 
 // Explicit sources: the reference itself and repeated names are dropped
@@ -53,6 +52,52 @@ std::vector<int> ExplicitSources(const StereoModel& model, const std::vector<std
     }
   }
   return sources;
+}
+
+// `__auto__, N`: the N images that share most points with the reference
+// among those seen at min_angle or more.
+std::vector<int> AutoSources(const StereoModel& model, int ref_image_idx,
+                             const std::string& max_num_item, float min_angle,
+                             const std::string& path, int line) {
+  size_t max_num = 0;
+  try {
+    max_num = std::stoul(max_num_item);
+  } catch (const std::exception&) {
+    throw std::runtime_error(Where(path, line) + "expected `__auto__, N` with a number N.");
+  }
+  std::vector<std::pair<int, int>> candidates;
+  for (const ImageOverlap& overlap : model.Overlaps(ref_image_idx)) {
+    if (overlap.triangulation_angle >= min_angle) {
+      candidates.emplace_back(overlap.image_idx, overlap.num_shared_points);
+    }
+  }
+  // Most shared points first; ties by index, so the order is stable.
+  std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
+    return a.second != b.second ? a.second > b.second : a.first < b.first;
+  });
+  std::vector<int> sources;
+  for (size_t i = 0; i < std::min(max_num, candidates.size()); ++i) {
+    sources.push_back(candidates[i].first);
+  }
+  return sources;
+}
+
+// The sources of a source line: `__all__`, `__auto__, N` or image names.
+std::vector<int> SourcesOf(const StereoModel& model, const std::string& source_line,
+                           int ref_image_idx, float min_angle, const std::string& path,
+                           int line) {
+  const std::vector<std::string> items = CSVToVector<std::string>(source_line);
+  if (items.size() == 1 && items[0] == "__all__") {
+    std::vector<int> sources;
+    for (size_t i = 0; i < model.NumImages(); ++i) {
+      if (static_cast<int>(i) != ref_image_idx) sources.push_back(i);
+    }
+    return sources;
+  }
+  if (items.size() == 2 && items[0] == "__auto__") {
+    return AutoSources(model, ref_image_idx, items[1], min_angle, path, line);
+  }
+  return ExplicitSources(model, items, ref_image_idx, path, line);
 }
 
 }  // namespace
@@ -81,36 +126,8 @@ std::vector<StereoProblem> ReadStereoProblems(const StereoModel& model, const st
     }
     StereoProblem problem;
     problem.ref_image_idx = ImageIdx(model, ref_name, config_path, ref_line);
-    std::vector<std::string> items = CSVToVector<std::string>(line);
-    if (items.size() == 1 && items[0] == "__all__") {
-      for (size_t i = 0; i < model.NumImages(); ++i) {
-        if (static_cast<int>(i) != problem.ref_image_idx) problem.src_image_idxs.push_back(i);
-      }
-    } else if (items.size() == 2 && items[0] == "__auto__") {
-      size_t max_num = 0;
-      try {
-        max_num = std::stoul(items[1]);
-      } catch (const std::exception&) {
-        throw std::runtime_error(config_path + ":" + std::to_string(line_number) +
-                                 ": expected `__auto__, N` with a number N.");
-      }
-      std::vector<std::pair<int, int>> candidates;
-      for (const ImageOverlap& overlap : model.Overlaps(problem.ref_image_idx)) {
-        if (overlap.triangulation_angle >= min_angle) {
-          candidates.emplace_back(overlap.image_idx, overlap.num_shared_points);
-        }
-      }
-      // Most shared points first; ties by index, so the order is stable.
-      std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
-        return a.second != b.second ? a.second > b.second : a.first < b.first;
-      });
-      for (size_t i = 0; i < std::min(max_num, candidates.size()); ++i) {
-        problem.src_image_idxs.push_back(candidates[i].first);
-      }
-    } else {
-      problem.src_image_idxs =
-          ExplicitSources(model, items, problem.ref_image_idx, config_path, line_number);
-    }
+    problem.src_image_idxs =
+        SourcesOf(model, line, problem.ref_image_idx, min_angle, config_path, line_number);
     ref_name.clear();
     const auto first = ref_lines.emplace(problem.ref_image_idx, ref_line);
     if (!first.second) {
@@ -123,8 +140,8 @@ std::vector<StereoProblem> ReadStereoProblems(const StereoModel& model, const st
     problems.push_back(std::move(problem));
   }
   if (!ref_name.empty()) {
-    throw std::runtime_error(config_path + ":" + std::to_string(ref_line) + ": reference image '" +
-                             ref_name + "' has no line of source images after it.");
+    throw std::runtime_error(Where(config_path, ref_line) + "reference image '" + ref_name +
+                             "' has no line of source images after it.");
   }
   return problems;
 }

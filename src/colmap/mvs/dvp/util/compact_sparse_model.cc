@@ -157,71 +157,82 @@ void ForEachImage(const std::string& path, const std::function<void(const ImageE
   file.ExpectEnd();
 }
 
-CompactSparseModel ReadBinaryModel(const SparseModelFiles& files) {
-  CompactSparseModel model;
-  std::unordered_map<image_t, int> view_of_image;
-  {
-    const std::unordered_map<camera_t, CameraEntry> cameras = ReadCameras(files.cameras);
-    ForEachImage(files.images, [&](const ImageEntry& image) {
-      CheckImageName(files, image.name);
-      const auto camera = cameras.find(image.camera_id);
-      if (camera == cameras.end()) ThrowMissingCamera(files, image.name, image.camera_id);
-      if (!view_of_image.emplace(image.image_id, static_cast<int>(model.views.size())).second) {
-        ThrowUnreadable(files.images,
-                        "image id " + std::to_string(image.image_id) + " is listed twice");
-      }
-      CompactSparseModel::View view;
-      view.name = image.name;
-      view.width = camera->second.width;
-      view.height = camera->second.height;
-      Eigen::Map<RowMajor3f>(view.K) = camera->second.K;
-      Eigen::Map<RowMajor3f>(view.R) = image.cam_from_world.rotation.toRotationMatrix().cast<float>();
-      Eigen::Map<Eigen::Vector3f>(view.T) = image.cam_from_world.translation.cast<float>();
-      model.views.push_back(std::move(view));
-    });
-  }
-  if (model.views.empty()) ThrowNoImages(files);
-
-  std::vector<point3D_t> point_ids;
-  {
-    BinaryFile file(files.points);
-    const size_t num_points = file.ReadCount(kMinPoint3DBytes, "points");
-    point_ids.reserve(num_points);
-    model.xyz.reserve(3 * num_points);
-    model.track_begin.reserve(num_points + 1);
-    // The rest of the file, less the points' fixed parts, is track elements:
-    // reserved at once, the largest array is never copied as it grows.
-    model.track_views.reserve((file.Remaining() - std::min(file.Remaining(),
-                                                            num_points * kMinPoint3DBytes)) /
-                              kTrackElementBytes);
-    std::vector<char> track;
-    for (size_t i = 0; i < num_points; ++i) {
-      const point3D_t point_id = file.Read<point3D_t>();
-      point_ids.push_back(point_id);
-      for (int k = 0; k < 3; ++k) model.xyz.push_back(static_cast<float>(file.Read<double>()));
-      for (int k = 0; k < 3; ++k) file.Read<uint8_t>();  // colour
-      file.Read<double>();                                // reprojection error
-      track.resize(file.ReadCount(kTrackElementBytes, "track elements") * kTrackElementBytes);
-      file.ReadBytes(track.data(), track.size());
-      for (size_t e = 0; e < track.size(); e += kTrackElementBytes) {
-        image_t image_id;
-        std::memcpy(&image_id, track.data() + e, sizeof(image_id));
-        image_id = LittleEndianToNative(image_id);
-        const auto view = view_of_image.find(image_id);
-        if (view == view_of_image.end()) {
-          ThrowMissingImage(files, point_id, image_id, model.views.size());
-        }
-        model.track_views.push_back(view->second);
-      }
-      model.track_begin.push_back(model.track_views.size());
+// The model's views from cameras.bin and images.bin; `view_of_image` gets
+// each image id's view.
+void ReadViews(const SparseModelFiles& files, CompactSparseModel* model,
+               std::unordered_map<image_t, int>* view_of_image) {
+  const std::unordered_map<camera_t, CameraEntry> cameras = ReadCameras(files.cameras);
+  ForEachImage(files.images, [&](const ImageEntry& image) {
+    CheckImageName(files, image.name);
+    const auto camera = cameras.find(image.camera_id);
+    if (camera == cameras.end()) ThrowMissingCamera(files, image.name, image.camera_id);
+    if (!view_of_image->emplace(image.image_id, static_cast<int>(model->views.size())).second) {
+      ThrowUnreadable(files.images,
+                      "image id " + std::to_string(image.image_id) + " is listed twice");
     }
-    file.ExpectEnd();
+    CompactSparseModel::View view;
+    view.name = image.name;
+    view.width = camera->second.width;
+    view.height = camera->second.height;
+    Eigen::Map<RowMajor3f>(view.K) = camera->second.K;
+    Eigen::Map<RowMajor3f>(view.R) = image.cam_from_world.rotation.toRotationMatrix().cast<float>();
+    Eigen::Map<Eigen::Vector3f>(view.T) = image.cam_from_world.translation.cast<float>();
+    model->views.push_back(std::move(view));
+  });
+  if (model->views.empty()) ThrowNoImages(files);
+}
+
+// The model's points and tracks from points3D.bin; returns the point ids,
+// sorted (each once).
+std::vector<point3D_t> ReadPoints(const SparseModelFiles& files,
+                                  const std::unordered_map<image_t, int>& view_of_image,
+                                  CompactSparseModel* model) {
+  BinaryFile file(files.points);
+  const size_t num_points = file.ReadCount(kMinPoint3DBytes, "points");
+  std::vector<point3D_t> point_ids;
+  point_ids.reserve(num_points);
+  model->xyz.reserve(3 * num_points);
+  model->track_begin.reserve(num_points + 1);
+  // The rest of the file, less the points' fixed parts, is track elements:
+  // reserved at once, the largest array is never copied as it grows.
+  model->track_views.reserve(
+      (file.Remaining() - std::min(file.Remaining(), num_points * kMinPoint3DBytes)) /
+      kTrackElementBytes);
+  std::vector<char> track;
+  for (size_t i = 0; i < num_points; ++i) {
+    const point3D_t point_id = file.Read<point3D_t>();
+    point_ids.push_back(point_id);
+    for (int k = 0; k < 3; ++k) model->xyz.push_back(static_cast<float>(file.Read<double>()));
+    for (int k = 0; k < 3; ++k) file.Read<uint8_t>();  // colour
+    file.Read<double>();                                // reprojection error
+    track.resize(file.ReadCount(kTrackElementBytes, "track elements") * kTrackElementBytes);
+    file.ReadBytes(track.data(), track.size());
+    for (size_t e = 0; e < track.size(); e += kTrackElementBytes) {
+      image_t image_id;
+      std::memcpy(&image_id, track.data() + e, sizeof(image_id));
+      image_id = LittleEndianToNative(image_id);
+      const auto view = view_of_image.find(image_id);
+      if (view == view_of_image.end()) {
+        ThrowMissingImage(files, point_id, image_id, model->views.size());
+      }
+      model->track_views.push_back(view->second);
+    }
+    model->track_begin.push_back(model->track_views.size());
   }
+  file.ExpectEnd();
   std::sort(point_ids.begin(), point_ids.end());
   const auto twice = std::adjacent_find(point_ids.begin(), point_ids.end());
   if (twice != point_ids.end()) {
     ThrowUnreadable(files.points, "point id " + std::to_string(*twice) + " is listed twice");
   }
+  return point_ids;
+}
+
+CompactSparseModel ReadBinaryModel(const SparseModelFiles& files) {
+  CompactSparseModel model;
+  std::unordered_map<image_t, int> view_of_image;
+  ReadViews(files, &model, &view_of_image);
+  const std::vector<point3D_t> point_ids = ReadPoints(files, view_of_image, &model);
   // Second pass: the points an image observes are known only now.
   ForEachImage(files.images, [&](const ImageEntry& image) {
     for (size_t k = 0; k < image.NumPoints2D(); ++k) {
