@@ -16,7 +16,7 @@ target_link_libraries(colmap_dvp_priors PUBLIC
 
 if(DVP_TESTS_ENABLED)
   add_library(colmap_dvp_priors_testing STATIC test_scenes.h test_scenes.cc)
-  target_link_libraries(colmap_dvp_priors_testing PUBLIC colmap_dvp_priors)
+  target_link_libraries(colmap_dvp_priors_testing PUBLIC colmap_dvp_priors colmap_dvp_util_testing)
   foreach(name prior_options mono_depth cross_view_alignment edges region_planes region_partition
                homogeneous_areas
                prior_io prior_extractor)

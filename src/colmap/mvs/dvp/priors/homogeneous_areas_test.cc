@@ -16,11 +16,6 @@ namespace mvs {
 namespace dvp {
 namespace {
 
-using testing::Plane3D;
-
-constexpr int kWidth = 120;
-constexpr int kHeight = 80;
-
 // The most common label among pixels with x in [x0, x1), and its share.
 std::pair<int32_t, double> Majority(const Grid<int32_t>& labels, int x0, int x1) {
   std::map<int32_t, int> counts;
@@ -41,9 +36,9 @@ std::pair<int32_t, double> Majority(const Grid<int32_t>& labels, int x0, int x1)
 Grid<float> TwoToneImage(int split_x, float left, float right, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<float> noise(0, 0.5f);
-  Grid<float> gray(kWidth, kHeight);
-  for (int y = 0; y < kHeight; ++y) {
-    for (int x = 0; x < kWidth; ++x) {
+  Grid<float> gray(testing::kWidth, testing::kHeight);
+  for (int y = 0; y < testing::kHeight; ++y) {
+    for (int x = 0; x < testing::kWidth; ++x) {
       gray(x, y) = (x < split_x ? left : right) + noise(rng);
     }
   }
@@ -67,7 +62,7 @@ TEST(HomogeneousAreas, ErosionSplitsTwoPlanesMeetingAtACreaseWithoutAnEdge) {
   EXPECT_EQ(areas.num_dispersed, 1);  // no image edge at all
   EXPECT_GE(areas.num_splits, 1);
   const auto left = Majority(areas.labels, 0, scene.crease_x - 2);
-  const auto right = Majority(areas.labels, scene.crease_x + 2, kWidth);
+  const auto right = Majority(areas.labels, scene.crease_x + 2, testing::kWidth);
   EXPECT_GE(left.first, 0);
   EXPECT_GE(right.first, 0);
   EXPECT_NE(left.first, right.first);
@@ -75,36 +70,37 @@ TEST(HomogeneousAreas, ErosionSplitsTwoPlanesMeetingAtACreaseWithoutAnEdge) {
   EXPECT_GT(right.second, 0.95);
   // Dilation must not undo the split.
   EXPECT_NE(Majority(areas.dilated, 0, 50).first,
-            Majority(areas.dilated, 70, kWidth).first);
+            Majority(areas.dilated, 70, testing::kWidth).first);
 
   options.erosion = false;  // the paper's "w/o Ero." row
   const HomogeneousAreas without =
       Extract(scene.gray, scene.inverse_depth, scene.intrinsics, options);
   EXPECT_EQ(without.num_splits, 0);
   EXPECT_EQ(Majority(without.labels, 0, 50).first,
-            Majority(without.labels, 70, kWidth).first);
+            Majority(without.labels, 70, testing::kWidth).first);
 }
 
 TEST(HomogeneousAreas, ErosionLeavesAWellFitPlaneWhole) {
-  const PinholeIntrinsics intrinsics = testing::PriorTestIntrinsics(kWidth, kHeight);
+  const PinholeIntrinsics intrinsics = testing::PriorTestIntrinsics();
   const double a = 30 * M_PI / 180;
   Grid<float> w = testing::RenderInverseDepth(
-      kWidth, kHeight, intrinsics,
-      {Plane3D{Eigen::Vector3d(0, std::sin(a), std::cos(a)), 2.0}},
+      testing::kWidth, testing::kHeight, intrinsics,
+      {testing::Plane3D{Eigen::Vector3d(0, std::sin(a), std::cos(a)), 2.0}},
       [](int, int) { return 0; });
   testing::AddRelativeNoise(&w, 0.003, 4);
   const HomogeneousAreas areas =
-      Extract(Grid<float>(kWidth, kHeight, 100.f), w, intrinsics, DvpPriorOptions());
+      Extract(Grid<float>(testing::kWidth, testing::kHeight, 100.f), w, intrinsics,
+              DvpPriorOptions());
   EXPECT_EQ(areas.num_splits, 0);
   EXPECT_EQ(areas.num_areas, 1);
 }
 
 TEST(HomogeneousAreas, DilationMergesOnePlaneCrossedByAShadowEdge) {
-  const PinholeIntrinsics intrinsics = testing::PriorTestIntrinsics(kWidth, kHeight);
+  const PinholeIntrinsics intrinsics = testing::PriorTestIntrinsics();
   const double a = 30 * M_PI / 180;
   Grid<float> w = testing::RenderInverseDepth(
-      kWidth, kHeight, intrinsics,
-      {Plane3D{Eigen::Vector3d(std::sin(a), 0, std::cos(a)), 2.0}},
+      testing::kWidth, testing::kHeight, intrinsics,
+      {testing::Plane3D{Eigen::Vector3d(std::sin(a), 0, std::cos(a)), 2.0}},
       [](int, int) { return 0; });
   testing::AddRelativeNoise(&w, 0.001, 5);
   const Grid<float> gray = TwoToneImage(60, 90.f, 170.f, 6);
@@ -123,13 +119,13 @@ TEST(HomogeneousAreas, DilationMergesOnePlaneCrossedByAShadowEdge) {
 }
 
 TEST(HomogeneousAreas, DilationNeedsReliablePlanesOnBothSides) {
-  const PinholeIntrinsics intrinsics = testing::PriorTestIntrinsics(kWidth, kHeight);
-  Grid<float> w(kWidth, kHeight, 0.5f);
+  const PinholeIntrinsics intrinsics = testing::PriorTestIntrinsics();
+  Grid<float> w(testing::kWidth, testing::kHeight, 0.5f);
   // The right half is the same plane but far too noisy to be reliable.
   std::mt19937 rng(8);
   std::normal_distribution<float> noise(0, 0.05f);
-  for (int y = 0; y < kHeight; ++y) {
-    for (int x = 60; x < kWidth; ++x) w(x, y) *= 1.0f + noise(rng);
+  for (int y = 0; y < testing::kHeight; ++y) {
+    for (int x = 60; x < testing::kWidth; ++x) w(x, y) *= 1.0f + noise(rng);
   }
   const HomogeneousAreas areas = Extract(TwoToneImage(60, 90.f, 170.f, 9), w,
                                      intrinsics, DvpPriorOptions());
@@ -138,8 +134,8 @@ TEST(HomogeneousAreas, DilationNeedsReliablePlanesOnBothSides) {
 }
 
 TEST(HomogeneousAreas, FilteringReassignsBoundaryPixelsOnThePlane) {
-  const PinholeIntrinsics intrinsics = testing::PriorTestIntrinsics(kWidth, kHeight);
-  Grid<float> w(kWidth, kHeight, 0.5f);
+  const PinholeIntrinsics intrinsics = testing::PriorTestIntrinsics();
+  Grid<float> w(testing::kWidth, testing::kHeight, 0.5f);
   testing::AddRelativeNoise(&w, 0.001, 10);
   const Grid<float> gray = TwoToneImage(60, 90.f, 170.f, 11);
   DvpPriorOptions options;
@@ -151,7 +147,7 @@ TEST(HomogeneousAreas, FilteringReassignsBoundaryPixelsOnThePlane) {
     boundary_before += areas.dilated.data[i] < 0;
     boundary_after += areas.labels.data[i] < 0;
   }
-  EXPECT_GE(boundary_before, kHeight);  // at least one column of edge
+  EXPECT_GE(boundary_before, testing::kHeight);  // at least one column of edge
   EXPECT_EQ(boundary_after, 0);
   EXPECT_EQ(areas.num_filtered, boundary_before);
 
@@ -163,16 +159,16 @@ TEST(HomogeneousAreas, FilteringReassignsBoundaryPixelsOnThePlane) {
 
 TEST(HomogeneousAreas, FilteringLeavesDepthEdgePixelsAsBoundary) {
   // Two fronto-parallel planes 25 % apart, the step under the image edge.
-  const PinholeIntrinsics intrinsics = testing::PriorTestIntrinsics(kWidth, kHeight);
-  Grid<float> w(kWidth, kHeight);
-  for (int y = 0; y < kHeight; ++y) {
-    for (int x = 0; x < kWidth; ++x) w(x, y) = x < 60 ? 0.5f : 0.4f;
+  const PinholeIntrinsics intrinsics = testing::PriorTestIntrinsics();
+  Grid<float> w(testing::kWidth, testing::kHeight);
+  for (int y = 0; y < testing::kHeight; ++y) {
+    for (int x = 0; x < testing::kWidth; ++x) w(x, y) = x < 60 ? 0.5f : 0.4f;
   }
   const HomogeneousAreas areas = Extract(TwoToneImage(60, 90.f, 170.f, 12), w,
                                      intrinsics, DvpPriorOptions());
   EXPECT_EQ(areas.num_merges, 0);  // offset gap: not similar
   EXPECT_NE(areas.labels(10, 40), areas.labels(110, 40));
-  for (int y = 1; y + 1 < kHeight; ++y) {
+  for (int y = 1; y + 1 < testing::kHeight; ++y) {
     // Pixels next to the step are heterogeneous (|grad w| / w >> epsilon).
     EXPECT_EQ(areas.labels(59, y), -1) << y;
     EXPECT_EQ(areas.labels(60, y), -1) << y;

@@ -2,8 +2,8 @@
 #include "colmap/mvs/dvp/priors/mono_depth.h"
 
 #include "colmap/mvs/dvp/priors/prior_io.h"
-#include "colmap/mvs/dvp/priors/expect_throw_naming.h"
 #include "colmap/mvs/dvp/priors/test_scenes.h"
+#include "colmap/mvs/dvp/util/test_support.h"
 
 #include <cmath>
 #include <cstring>
@@ -20,8 +20,6 @@ namespace dvp {
 namespace {
 
 namespace fs = std::filesystem;
-
-using testing::ExpectThrowNaming;
 
 Grid<float> Ramp(int width, int height) {
   Grid<float> map(width, height);
@@ -102,7 +100,7 @@ TEST(MonoDepth, Png16RoundTripsAndEightBitIsRefused) {
     EXPECT_EQ(read.data[i], static_cast<float>(map.data[i]));
   }
   WriteGrayPng(dir + "/eight.png", Grid<uint8_t>(6, 4, 9));
-  ExpectThrowNaming([&] { ReadScalarMap(dir + "/eight.png"); },
+  testing::ExpectThrowNaming([&] { ReadScalarMap(dir + "/eight.png"); },
                     dir + "/eight.png");
 }
 
@@ -115,37 +113,37 @@ TEST(MonoDepth, ColmapBinRoundTrips) {
 
 TEST(MonoDepth, BadFilesGiveErrorsNamingThem) {
   const std::string dir = testing::NewTestDir("bad");
-  ExpectThrowNaming([&] { ReadScalarMap(dir + "/none.npy"); },
+  testing::ExpectThrowNaming([&] { ReadScalarMap(dir + "/none.npy"); },
                     dir + "/none.npy");
 
   WriteNpy(dir + "/cut.npy", Ramp(8, 8));
   const std::string bytes = Bytes(dir + "/cut.npy");
   std::ofstream(dir + "/cut.npy", std::ios::binary | std::ios::trunc)
       << bytes.substr(0, bytes.size() - 10);
-  ExpectThrowNaming([&] { ReadScalarMap(dir + "/cut.npy"); },
+  testing::ExpectThrowNaming([&] { ReadScalarMap(dir + "/cut.npy"); },
                     dir + "/cut.npy");
 
   std::ofstream(dir + "/junk.npy", std::ios::binary) << "hello world";
-  ExpectThrowNaming([&] { ReadScalarMap(dir + "/junk.npy"); },
+  testing::ExpectThrowNaming([&] { ReadScalarMap(dir + "/junk.npy"); },
                     dir + "/junk.npy");
   std::ofstream(dir + "/junk.pfm", std::ios::binary) << "P6 1 1 255 x";
-  ExpectThrowNaming([&] { ReadScalarMap(dir + "/junk.pfm"); },
+  testing::ExpectThrowNaming([&] { ReadScalarMap(dir + "/junk.pfm"); },
                     dir + "/junk.pfm");
   std::ofstream(dir + "/junk.png", std::ios::binary) << "not a png";
-  ExpectThrowNaming([&] { ReadScalarMap(dir + "/junk.png"); },
+  testing::ExpectThrowNaming([&] { ReadScalarMap(dir + "/junk.png"); },
                     dir + "/junk.png");
   std::ofstream(dir + "/map.tiff", std::ios::binary) << "x";
-  ExpectThrowNaming([&] { ReadScalarMap(dir + "/map.tiff"); },
+  testing::ExpectThrowNaming([&] { ReadScalarMap(dir + "/map.tiff"); },
                     dir + "/map.tiff");
 
   Grid<float> with_nan = Ramp(4, 4);
   with_nan(2, 1) = std::numeric_limits<float>::quiet_NaN();
   WriteNpy(dir + "/nan.npy", with_nan);
-  ExpectThrowNaming([&] { ReadScalarMap(dir + "/nan.npy"); },
+  testing::ExpectThrowNaming([&] { ReadScalarMap(dir + "/nan.npy"); },
                     dir + "/nan.npy");
   with_nan(2, 1) = std::numeric_limits<float>::infinity();
   WritePfm(dir + "/inf.pfm", with_nan);
-  ExpectThrowNaming([&] { ReadScalarMap(dir + "/inf.pfm"); },
+  testing::ExpectThrowNaming([&] { ReadScalarMap(dir + "/inf.pfm"); },
                     dir + "/inf.pfm");
 }
 
@@ -179,10 +177,10 @@ TEST(MonoDepth, ResamplingKeepsPlanesAndRejectsOtherAspectRatios) {
   }
   // 518 x 336 (a multiple of 14) is still the same aspect up to rounding
   // only if within one pixel: 960 x 640 needs 345.3, so 336 is refused.
-  ExpectThrowNaming(
+  testing::ExpectThrowNaming(
       [&] { ResampleToSize(Grid<float>(518, 336, 1.f), 960, 640, "x.npy"); },
       "x.npy");
-  ExpectThrowNaming(
+  testing::ExpectThrowNaming(
       [&] { ResampleToSize(Grid<float>(64, 64, 1.f), 960, 640, "sq.npy"); },
       "sq.npy");
   EXPECT_NO_THROW(ResampleToSize(Grid<float>(346, 230, 1.f), 960, 640, "ok"));
@@ -206,11 +204,11 @@ TEST(MonoDepth, InverseDepthConversionMarksInvalidDepth) {
 TEST(MonoDepth, ANegatedMapIsRefusedNamingItsFile) {
   Grid<float> negated(2, 2);
   negated.data = {-0.5f, -0.25f, 0.0f, -1.0f};
-  ExpectThrowNaming([&] { CheckNotNegated(negated, MapKind::kInverseDepth, "m/v.npy"); },
+  testing::ExpectThrowNaming([&] { CheckNotNegated(negated, MapKind::kInverseDepth, "m/v.npy"); },
                     "Depth map m/v.npy holds no positive value (3 of 4 pixels negative");
-  ExpectThrowNaming([&] { CheckNotNegated(negated, MapKind::kInverseDepth, "m/v.npy"); },
+  testing::ExpectThrowNaming([&] { CheckNotNegated(negated, MapKind::kInverseDepth, "m/v.npy"); },
                     "--DvpPriors.mono_depth_type depth");
-  ExpectThrowNaming([&] { CheckNotNegated(negated, MapKind::kDepth, "d.bin"); },
+  testing::ExpectThrowNaming([&] { CheckNotNegated(negated, MapKind::kDepth, "d.bin"); },
                     "A depth is positive");
 }
 

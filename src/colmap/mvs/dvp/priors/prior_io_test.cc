@@ -1,8 +1,8 @@
 // Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 #include "colmap/mvs/dvp/priors/prior_io.h"
 
-#include "colmap/mvs/dvp/priors/expect_throw_naming.h"
 #include "colmap/mvs/dvp/priors/test_scenes.h"
+#include "colmap/mvs/dvp/util/test_support.h"
 
 #include <filesystem>
 #include <fstream>
@@ -15,8 +15,6 @@ namespace dvp {
 namespace {
 
 namespace fs = std::filesystem;
-
-using testing::ExpectThrowNaming;
 
 void WriteRaw(const std::string& path, const std::string& bytes) {
   std::ofstream file(path, std::ios::binary);
@@ -53,31 +51,31 @@ TEST(PriorIo, LabelMapRoundTripsInTheColmapMatFormat) {
 TEST(PriorIo, ReadLabelMapRejectsBadFilesNamingThem) {
   const std::string dir = testing::NewTestDir("labels_bad");
   const std::string missing = dir + "/missing.labels.bin";
-  ExpectThrowNaming([&] { ReadLabelMap(missing); }, missing);
+  testing::ExpectThrowNaming([&] { ReadLabelMap(missing); }, missing);
 
   const std::string truncated = dir + "/truncated.labels.bin";
   WriteRaw(truncated, "2&2&1&" + Le(0) + Le(1) + Le(2));
-  ExpectThrowNaming([&] { ReadLabelMap(truncated); }, truncated);
+  testing::ExpectThrowNaming([&] { ReadLabelMap(truncated); }, truncated);
 
   const std::string padded = dir + "/padded.labels.bin";
   WriteRaw(padded, "1&1&1&" + Le(0) + Le(0));
-  ExpectThrowNaming([&] { ReadLabelMap(padded); }, padded);
+  testing::ExpectThrowNaming([&] { ReadLabelMap(padded); }, padded);
 
   const std::string three = dir + "/three.labels.bin";
   WriteRaw(three, "1&1&3&" + Le(0) + Le(0) + Le(0));
-  ExpectThrowNaming([&] { ReadLabelMap(three); }, three);
+  testing::ExpectThrowNaming([&] { ReadLabelMap(three); }, three);
 
   const std::string garbage = dir + "/garbage.labels.bin";
   WriteRaw(garbage, "PNG not a mat");
-  ExpectThrowNaming([&] { ReadLabelMap(garbage); }, garbage);
+  testing::ExpectThrowNaming([&] { ReadLabelMap(garbage); }, garbage);
 
   const std::string fractional = dir + "/fractional.labels.bin";
   WriteRaw(fractional, "2&1&1&" + Le(0) + Le(1.5f));
-  ExpectThrowNaming([&] { ReadLabelMap(fractional); }, fractional);
+  testing::ExpectThrowNaming([&] { ReadLabelMap(fractional); }, fractional);
 
   const std::string negative = dir + "/negative.labels.bin";
   WriteRaw(negative, "1&1&1&" + Le(-2));
-  ExpectThrowNaming([&] { ReadLabelMap(negative); }, negative);
+  testing::ExpectThrowNaming([&] { ReadLabelMap(negative); }, negative);
 }
 
 TEST(PriorIo, FloatMatIsReadableByColmapLayout) {
@@ -117,7 +115,7 @@ TEST(PriorIo, FailedWritesLeaveNothingBehind) {
   // A file where a folder should be: the write must fail, naming the path.
   WriteRaw(dir + "/blocker", "x");
   const std::string path = dir + "/blocker/view.png.labels.bin";
-  ExpectThrowNaming([&] { WriteLabelMap(path, LabelMap(2, 2, 0)); },
+  testing::ExpectThrowNaming([&] { WriteLabelMap(path, LabelMap(2, 2, 0)); },
                     "blocker");
   EXPECT_FALSE(fs::exists(path + ".tmp"));
 }

@@ -13,33 +13,24 @@ namespace mvs {
 namespace dvp {
 namespace {
 
-constexpr int kWidth = 120;
-constexpr int kHeight = 80;
-
-std::vector<int> AllPixels() {
-  std::vector<int> pixels(kWidth * kHeight);
-  for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = static_cast<int>(i);
-  return pixels;
-}
-
 // Share of pixels whose class agrees with the side of column `split`, up to
 // swapping the two classes.
 double Agreement(const std::vector<uint8_t>& classes, int split) {
   int same = 0;
   for (size_t i = 0; i < classes.size(); ++i) {
-    same += classes[i] == ((static_cast<int>(i) % kWidth) >= split ? 1 : 0);
+    same += classes[i] == ((static_cast<int>(i) % testing::kWidth) >= split ? 1 : 0);
   }
   const double share = static_cast<double>(same) / classes.size();
   return std::max(share, 1.0 - share);
 }
 
 TEST(RegionPartition, ResidualsSeparateADepthStep) {
-  Grid<float> w(kWidth, kHeight);
-  for (int y = 0; y < kHeight; ++y) {
-    for (int x = 0; x < kWidth; ++x) w(x, y) = x < 70 ? 0.5f : 0.6f;
+  Grid<float> w(testing::kWidth, testing::kHeight);
+  for (int y = 0; y < testing::kHeight; ++y) {
+    for (int x = 0; x < testing::kWidth; ++x) w(x, y) = x < 70 ? 0.5f : 0.6f;
   }
   testing::AddRelativeNoise(&w, 0.001, 1);
-  const std::vector<int> pixels = AllPixels();
+  const std::vector<int> pixels = testing::AllPixels();
   const RegionPlane plane = FitRegionPlane(w, pixels, PlaneFitOptions());
   std::vector<uint8_t> classes;
   ASSERT_TRUE(ResidualPartition(pixels, plane, w, PlaneFitOptions(), &classes));
@@ -47,8 +38,8 @@ TEST(RegionPartition, ResidualsSeparateADepthStep) {
 }
 
 TEST(RegionPartition, ResidualsFindNothingOnOnePlane) {
-  Grid<float> w(kWidth, kHeight, 0.5f);
-  const std::vector<int> pixels = AllPixels();
+  Grid<float> w(testing::kWidth, testing::kHeight, 0.5f);
+  const std::vector<int> pixels = testing::AllPixels();
   const RegionPlane plane = FitRegionPlane(w, pixels, PlaneFitOptions());
   std::vector<uint8_t> classes;
   EXPECT_FALSE(ResidualPartition(pixels, plane, w, PlaneFitOptions(), &classes));
@@ -58,17 +49,17 @@ TEST(RegionPartition, OrientationSeparatesACreaseOnABentMap) {
   // The corner scene's two walls, bent as a monocular map bends them: a
   // smooth gain of up to 6 % across the image, plus noise.
   testing::CornerScene scene = testing::MakeCornerScene();
-  for (int y = 0; y < kHeight; ++y) {
-    for (int x = 0; x < kWidth; ++x) {
-      const double u = (x + 0.5) / kWidth;
-      const double v = (y + 0.5) / kHeight;
+  for (int y = 0; y < testing::kHeight; ++y) {
+    for (int x = 0; x < testing::kWidth; ++x) {
+      const double u = (x + 0.5) / testing::kWidth;
+      const double v = (y + 0.5) / testing::kHeight;
       scene.inverse_depth(x, y) *= static_cast<float>(
           1.0 + 0.06 * std::cos(2 * M_PI * (0.8 * u + 0.3 * v) + 0.7));
     }
   }
   testing::AddRelativeNoise(&scene.inverse_depth, 0.002, 2);
   std::vector<uint8_t> classes;
-  ASSERT_TRUE(OrientationPartition(AllPixels(), scene.inverse_depth,
+  ASSERT_TRUE(OrientationPartition(testing::AllPixels(), scene.inverse_depth,
                                    scene.intrinsics, &classes));
   EXPECT_GT(Agreement(classes, scene.crease_x), 0.95);
 }
@@ -76,26 +67,26 @@ TEST(RegionPartition, OrientationSeparatesACreaseOnABentMap) {
 TEST(RegionPartition, OrientationFindsNothingOnOnePlane) {
   // All block normals agree: the second cluster stays empty.
   const PinholeIntrinsics intrinsics =
-      testing::PriorTestIntrinsics(kWidth, kHeight);
+      testing::PriorTestIntrinsics();
   const double a = 25 * M_PI / 180;
   const Grid<float> w = testing::RenderInverseDepth(
-      kWidth, kHeight, intrinsics,
+      testing::kWidth, testing::kHeight, intrinsics,
       {testing::Plane3D{Eigen::Vector3d(std::sin(a), 0, std::cos(a)), 2.0}},
       [](int, int) { return 0; });
   std::vector<uint8_t> classes;
-  EXPECT_FALSE(OrientationPartition(AllPixels(), w, intrinsics, &classes));
+  EXPECT_FALSE(OrientationPartition(testing::AllPixels(), w, intrinsics, &classes));
 }
 
 TEST(RegionPartition, MajorityVoteRemovesScatteredPixels) {
   std::mt19937 rng(3);
   std::bernoulli_distribution flip(0.05);
-  std::vector<uint8_t> classes(kWidth * kHeight);
+  std::vector<uint8_t> classes(testing::kWidth * testing::kHeight);
   for (size_t i = 0; i < classes.size(); ++i) {
-    const uint8_t side = (static_cast<int>(i) % kWidth) >= 60 ? 1 : 0;
+    const uint8_t side = (static_cast<int>(i) % testing::kWidth) >= 60 ? 1 : 0;
     classes[i] = flip(rng) ? 1 - side : side;
     if (i % 97 == 0) classes[i] = 2;  // unknown
   }
-  SmoothPartition(AllPixels(), kWidth, &classes);
+  SmoothPartition(testing::AllPixels(), testing::kWidth, &classes);
   EXPECT_DOUBLE_EQ(Agreement(classes, 60), 1.0);
 }
 

@@ -7,11 +7,8 @@
 #include "colmap/util/logging.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <random>
-
-#include <unistd.h>
 
 namespace colmap {
 namespace mvs {
@@ -60,31 +57,10 @@ void AddRelativeNoise(Grid<float>* map, const double sigma,
   }
 }
 
-namespace {
-
-std::vector<std::string>& TestDirs() {
-  static std::vector<std::string> dirs;
-  return dirs;
-}
-
-void RemoveTestDirs() {
-  for (const std::string& dir : TestDirs()) {
-    std::error_code error;
-    std::filesystem::remove_all(dir, error);
-  }
-}
-
-}  // namespace
-
-std::string NewTestDir(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() /
-      ("dvp_priors_test_" + std::to_string(getpid()) + "_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  if (TestDirs().empty()) std::atexit(RemoveTestDirs);
-  TestDirs().push_back(dir.string());
-  return dir.string();
+std::vector<int> AllPixels(const int width, const int height) {
+  std::vector<int> pixels(width * height);
+  for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = static_cast<int>(i);
+  return pixels;
 }
 
 CornerScene MakeCornerScene() {
@@ -110,82 +86,91 @@ CornerScene MakeCornerScene() {
   return scene;
 }
 
+namespace {
+
+namespace fs = std::filesystem;
+
+// The 3D point that observation xy of the corner scene sees, on its wall.
+Eigen::Vector3d CornerPoint(const CornerScene& scene, const Eigen::Vector2d& xy) {
+  const int plane = xy.x() < scene.crease_x ? 0 : 1;
+  const double w =
+      PlaneInverseDepth(scene.planes[plane], scene.intrinsics, xy.x() - 0.5, xy.y() - 0.5);
+  const Eigen::Vector3d ray((xy.x() - scene.intrinsics.cx) / scene.intrinsics.fx,
+                            (xy.y() - scene.intrinsics.cy) / scene.intrinsics.fy, 1.0);
+  return Eigen::Vector3d(ray / w);
+}
+
+// mono_depth/<name without .png>.npy: the scene's inverse depth as
+// (w - shift) / scale at half resolution.
+void WriteCornerMonoDepth(const std::string& dir, const CornerScene& scene,
+                          const std::string& stem, double scale, double shift) {
+  Grid<float> mono(scene.width / 2, scene.height / 2);
+  for (int y = 0; y < mono.height; ++y) {
+    for (int x = 0; x < mono.width; ++x) {
+      // Half resolution: pixel (x, y) covers full-resolution pixels
+      // 2x..2x+1, so its centre is at full-resolution index 2x + 0.5.
+      const int plane = 2 * x + 1 < scene.crease_x ? 0 : 1;
+      const double w =
+          PlaneInverseDepth(scene.planes[plane], scene.intrinsics, 2 * x + 0.5, 2 * y + 0.5);
+      mono(x, y) = static_cast<float>((w - shift) / scale);
+    }
+  }
+  fs::create_directories(fs::path(dir) / "mono_depth");
+  WriteNpy((fs::path(dir) / "mono_depth" / (stem + ".npy")).string(), mono);
+}
+
+Grid<uint8_t> CornerImage(const CornerScene& scene) {
+  Grid<uint8_t> image(scene.width, scene.height);
+  for (size_t i = 0; i < image.data.size(); ++i) {
+    image.data[i] = static_cast<uint8_t>(std::lround(scene.gray.data[i]));
+  }
+  return image;
+}
+
+}  // namespace
+
 void WriteCornerWorkspace(const std::string& dir,
                           const int num_images,
                           const int num_points,
                           const double mono_scale,
                           const double mono_shift,
                           const bool shared_tracks) {
-  namespace fs = std::filesystem;
   const CornerScene scene = MakeCornerScene();
-  fs::create_directories(fs::path(dir) / "images");
-  fs::create_directories(fs::path(dir) / "sparse");
-  fs::create_directories(fs::path(dir) / "stereo");
-
+  for (const char* folder : {"images", "sparse", "stereo"}) {
+    fs::create_directories(fs::path(dir) / folder);
+  }
   Reconstruction reconstruction;
   reconstruction.AddCamera(Camera::CreateFromModelName(
       1, "PINHOLE", scene.intrinsics.fx, scene.width, scene.height));
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(2.0, scene.width - 2.0);
   std::uniform_real_distribution<double> v(2.0, scene.height - 2.0);
-  // The 3D point of observation xy, on the wall it sees.
-  const auto point_of = [&](const Eigen::Vector2d& xy) {
-    const int plane = xy.x() < scene.crease_x ? 0 : 1;
-    const double w = PlaneInverseDepth(scene.planes[plane], scene.intrinsics, xy.x() - 0.5,
-                                       xy.y() - 0.5);
-    const Eigen::Vector3d ray((xy.x() - scene.intrinsics.cx) / scene.intrinsics.fx,
-                              (xy.y() - scene.intrinsics.cy) / scene.intrinsics.fy, 1.0);
-    return Eigen::Vector3d(ray / w);
-  };
   std::vector<Eigen::Vector2d> points2D;
   for (int k = 0; k < num_images; ++k) {
-    const std::string name = "view_" + std::to_string(k) + ".png";
-    Grid<uint8_t> image(scene.width, scene.height);
-    for (size_t i = 0; i < image.data.size(); ++i) {
-      image.data[i] = static_cast<uint8_t>(std::lround(scene.gray.data[i]));
-    }
-    WriteGrayPng((fs::path(dir) / "images" / name).string(), image);
-
-    Image colmap_image;
-    colmap_image.SetImageId(k + 1);
-    colmap_image.SetCameraId(1);
-    colmap_image.SetName(name);
+    const std::string stem = "view_" + std::to_string(k);
+    WriteGrayPng((fs::path(dir) / "images" / (stem + ".png")).string(), CornerImage(scene));
+    Image image;
+    image.SetImageId(k + 1);
+    image.SetCameraId(1);
+    image.SetName(stem + ".png");
     if (k == 0 || !shared_tracks) {
       points2D.clear();
       for (int i = 0; i < num_points; ++i) points2D.emplace_back(u(rng), v(rng));
     }
-    colmap_image.SetPoints2D(points2D);
-    reconstruction.AddImage(colmap_image);
+    image.SetPoints2D(points2D);
+    reconstruction.AddImage(image);
     reconstruction.RegisterImage(k + 1);
     for (int i = 0; i < num_points && !shared_tracks; ++i) {
       Track track;
       track.AddElement(k + 1, i);
-      reconstruction.AddPoint3D(point_of(points2D[i]), track);
+      reconstruction.AddPoint3D(CornerPoint(scene, points2D[i]), track);
     }
-
-    if (mono_scale > 0) {
-      Grid<float> mono(scene.width / 2, scene.height / 2);
-      for (int y = 0; y < mono.height; ++y) {
-        for (int x = 0; x < mono.width; ++x) {
-          // Half resolution: pixel (x, y) covers full-resolution pixels
-          // 2x..2x+1, so its centre is at full-resolution index 2x + 0.5.
-          const int plane = 2 * x + 1 < scene.crease_x ? 0 : 1;
-          const double w = PlaneInverseDepth(
-              scene.planes[plane], scene.intrinsics, 2 * x + 0.5, 2 * y + 0.5);
-          mono(x, y) = static_cast<float>((w - mono_shift) / mono_scale);
-        }
-      }
-      fs::create_directories(fs::path(dir) / "mono_depth");
-      WriteNpy((fs::path(dir) / "mono_depth" / ("view_" + std::to_string(k) +
-                                                ".npy"))
-                   .string(),
-               mono);
-    }
+    if (mono_scale > 0) WriteCornerMonoDepth(dir, scene, stem, mono_scale, mono_shift);
   }
   for (int i = 0; i < num_points && shared_tracks; ++i) {
     Track track;
     for (int k = 0; k < num_images; ++k) track.AddElement(k + 1, i);
-    reconstruction.AddPoint3D(point_of(points2D[i]), track);
+    reconstruction.AddPoint3D(CornerPoint(scene, points2D[i]), track);
   }
   reconstruction.Write((fs::path(dir) / "sparse").string());
 }

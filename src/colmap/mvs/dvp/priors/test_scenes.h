@@ -3,8 +3,9 @@
 // and a complete dense workspace built from them.
 #pragma once
 
-#include "colmap/mvs/dvp/util/grid.h"
 #include "colmap/mvs/dvp/priors/region_planes.h"
+#include "colmap/mvs/dvp/util/grid.h"
+#include "colmap/mvs/dvp/util/test_support.h"
 
 #include <functional>
 #include <string>
@@ -17,13 +18,17 @@ namespace mvs {
 namespace dvp {
 namespace testing {
 
+// The size of the priors' test images (the corner scene's too).
+constexpr int kWidth = 120;
+constexpr int kHeight = 80;
+
 // A 3D plane n . X = d in the camera frame (n unit, d > 0 in front).
 struct Plane3D {
   Eigen::Vector3d n;
   double d;
 };
 
-PinholeIntrinsics PriorTestIntrinsics(int width, int height);
+PinholeIntrinsics PriorTestIntrinsics(int width = kWidth, int height = kHeight);
 
 // Inverse depth of the plane at pixel index (x, y) (COLMAP pixel centre
 // x + 0.5).
@@ -42,14 +47,15 @@ Grid<float> RenderInverseDepth(int width,
 // Multiplies each value by (1 + N(0, sigma)), deterministically.
 void AddRelativeNoise(Grid<float>* map, double sigma, unsigned seed);
 
-// A fresh empty folder for one test.
-std::string NewTestDir(const std::string& name);
+// The indices of all pixels of a width x height image: a region that
+// covers it.
+std::vector<int> AllPixels(int width = kWidth, int height = kHeight);
 
 // A room corner: two walls meeting at a vertical crease in the image centre,
 // their normals 80 degrees apart, and no image edge between them.
 struct CornerScene {
-  int width = 120;
-  int height = 80;
+  int width = kWidth;
+  int height = kHeight;
   PinholeIntrinsics intrinsics;
   std::vector<Plane3D> planes;
   int crease_x = 60;

@@ -29,8 +29,8 @@ if(DVP_TESTS_ENABLED)
     LINK_LIBS colmap_dvp_stereo)
   dvp_add_test(dvp_stereo_model_test
     SRCS stereo_model_test.cc
-    LINK_LIBS colmap_dvp_stereo colmap_scene)
+    LINK_LIBS colmap_dvp_stereo colmap_scene colmap_dvp_util_testing)
   dvp_add_test(dvp_patch_match_test
     SRCS patch_match_controller_test.cc
-    LINK_LIBS colmap_dvp_stereo colmap_scene)
+    LINK_LIBS colmap_dvp_stereo colmap_scene colmap_dvp_util_testing)
 endif()

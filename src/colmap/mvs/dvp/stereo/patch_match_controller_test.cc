@@ -18,6 +18,7 @@
 #include "colmap/mvs/dvp/kernel/backend.h"
 #include "colmap/mvs/dvp/kernel/test_scene.h"
 #include "colmap/mvs/dvp/util/process_lock.h"
+#include "colmap/mvs/dvp/util/test_support.h"
 #include "colmap/mvs/mat.h"
 #include "colmap/scene/reconstruction.h"
 #include "colmap/sensor/bitmap.h"
@@ -29,14 +30,14 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr int kW = 96, kH = 72;
+// The three views' camera centres (x; y = z = 0) in the first one's frame.
+constexpr float kCameraX[3] = {0.0f, 0.2f, -0.2f};
 
 class DvpPatchMatchTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::path(::testing::TempDir()) /
-            (std::string("dvp_patch_match_test_") +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
+    root_ = testing::NewTestDir(std::string("patch_match_") +
+                                ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(root_ / "images");
     fs::create_directories(root_ / "sparse");
     fs::create_directories(root_ / "stereo");
@@ -46,10 +47,9 @@ class DvpPatchMatchTest : public ::testing::Test {
     Camera camera = Camera::CreateFromModelName(1, "PINHOLE", K.fx, kW, kH);
     camera.params = {K.fx, K.fy, K.cx, K.cy};
     rec.AddCamera(camera);
-    const float xs[3] = {0.0f, 0.2f, -0.2f};
     std::ofstream cfg(root_ / "stereo" / "patch-match.cfg");
     for (int i = 0; i < 3; ++i) {
-      const Rigid cam = testing::TranslatedCamera(MakeVec3(xs[i], 0, 0));
+      const Rigid cam = testing::TranslatedCamera(MakeVec3(kCameraX[i], 0, 0));
       const HostImage img = testing::RenderPlane(plane, K, cam, kW, kH);
       Bitmap bitmap;
       bitmap.Allocate(kW, kH, /*as_rgb=*/false);
@@ -84,7 +84,6 @@ class DvpPatchMatchTest : public ::testing::Test {
   void WriteSparseModel(double points_z) {
     Reconstruction rec = rec_;
     const Intrinsics K = testing::TestIntrinsics(kW, kH);
-    const float xs[3] = {0.0f, 0.2f, -0.2f};
     std::vector<std::vector<Eigen::Vector2d>> points2D(3);
     std::vector<Eigen::Vector3d> xyz;
     for (float px : {-0.3f, 0.0f, 0.3f}) {
@@ -92,7 +91,8 @@ class DvpPatchMatchTest : public ::testing::Test {
     }
     for (int i = 0; i < 3; ++i) {
       for (const auto& X : xyz) {
-        points2D[i].emplace_back(K.fx * (X.x() - xs[i]) / X.z() + K.cx, K.fy * X.y() / X.z() + K.cy);
+        points2D[i].emplace_back(K.fx * (X.x() - kCameraX[i]) / X.z() + K.cx,
+                                 K.fy * X.y() / X.z() + K.cy);
       }
       rec.Image(i + 1).SetPoints2D(points2D[i]);
     }
@@ -103,7 +103,6 @@ class DvpPatchMatchTest : public ::testing::Test {
     }
     rec.WriteBinary((root_ / "sparse").string());
   }
-
 
   std::string Map(const std::string& kind, const std::string& name, const char* type) const {
     return (root_ / "stereo" / kind / (name + "." + type + ".bin")).string();
@@ -365,20 +364,8 @@ std::vector<int> PassesPerImage(const PassLog& log) {
 TEST_F(DvpPatchMatchTest, TwoWorkersRunEachProblemOnceAndWriteTheMapsOfOne) {
   PassLog one_log;
   RunDvpPatchMatch(options_, root_.string(), "COLMAP", "", RecordingWorkers(1, &one_log));
-  auto read_all = [&] {
-    std::vector<std::string> bytes;
-    for (const char* kind : {"depth_maps", "normal_maps"}) {
-      for (const char* type : {"photometric", "geometric"}) {
-        for (int i = 0; i < 3; ++i) {
-          std::ifstream in(Map(kind, "view" + std::to_string(i) + ".png", type), std::ios::binary);
-          bytes.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-          EXPECT_GT(bytes.back().size(), 1000u) << kind << " " << type << " view" << i;
-        }
-      }
-    }
-    return bytes;
-  };
-  const std::vector<std::string> one = read_all();
+  const std::vector<std::string> one = ReadAllMaps();
+  for (size_t k = 0; k < one.size(); ++k) EXPECT_GT(one[k].size(), 1000u) << "map " << k;
 
   PassLog two_log;
   options_.overwrite = true;
@@ -392,7 +379,7 @@ TEST_F(DvpPatchMatchTest, TwoWorkersRunEachProblemOnceAndWriteTheMapsOfOne) {
   // 3 images, a photometric and a geometric pass each.
   EXPECT_EQ(PassesPerImage(one_log), std::vector<int>(3, 2));
   EXPECT_EQ(PassesPerImage(two_log), PassesPerImage(one_log));
-  const std::vector<std::string> two = read_all();
+  const std::vector<std::string> two = ReadAllMaps();
   ASSERT_EQ(one.size(), two.size());
   for (size_t k = 0; k < one.size(); ++k) EXPECT_TRUE(one[k] == two[k]) << "map " << k;
 }

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "colmap/mvs/dvp/stereo/problem_config.h"
+#include "colmap/mvs/dvp/util/test_support.h"
 #include "colmap/mvs/model.h"
 #include "colmap/scene/reconstruction.h"
 
@@ -31,8 +32,7 @@ constexpr int kPoints2D = 400;   // keypoints per image, more than any track nee
 // (COLMAP's counts then count both observations), image kBlindImage sees no
 // point. Written to <root>/sparse as binary or text, with patch-match.cfg.
 fs::path WriteWorkspace(const std::string& name, bool text) {
-  const fs::path root = fs::path(::testing::TempDir()) / ("dvp_stereo_model_test_" + name);
-  fs::remove_all(root);
+  const fs::path root = testing::NewTestDir("stereo_model_" + name);
   fs::create_directories(root / "sparse");
   fs::create_directories(root / "stereo");
   std::mt19937 rng(7);

@@ -23,9 +23,13 @@ target_include_directories(colmap_dvp_util PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(colmap_dvp_util PUBLIC colmap_util colmap_sensor colmap_scene)
 
 if(DVP_TESTS_ENABLED)
+  # Test support shared by the tests of every folder.
+  add_library(colmap_dvp_util_testing STATIC test_support.h test_support.cc)
+  target_include_directories(colmap_dvp_util_testing PUBLIC "${PROJECT_SOURCE_DIR}/src")
+  target_link_libraries(colmap_dvp_util_testing PUBLIC GTest::gtest)
   dvp_add_test(dvp_util_test
     SRCS atomic_file_test.cc mat_file_test.cc depth_values_test.cc image_name_test.cc
          interrupt_test.cc process_lock_test.cc sparse_model_test.cc
          compact_sparse_model_test.cc gray_image_test.cc shard_selection_test.cc
-    LINK_LIBS colmap_dvp_util)
+    LINK_LIBS colmap_dvp_util colmap_dvp_util_testing)
 endif()

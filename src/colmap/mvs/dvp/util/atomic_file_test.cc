@@ -8,9 +8,10 @@
 
 #include <filesystem>
 #include <fstream>
-#include <stdexcept>
 
 #include <gtest/gtest.h>
+
+#include "colmap/mvs/dvp/util/test_support.h"
 
 namespace colmap {
 namespace mvs {
@@ -18,13 +19,8 @@ namespace dvp {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path NewDir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("dvp_atomic_file_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using testing::InvalidArgumentOf;
+using testing::NewTestDir;
 
 std::string Contents(const fs::path& path) {
   std::ifstream in(path);
@@ -39,17 +35,8 @@ int NumTemporaries(const fs::path& dir) {
   return n;
 }
 
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(AtomicFile, WritesIntoNewFoldersAndLeavesNoTemporary) {
-  const fs::path dir = NewDir("ok");
+  const fs::path dir = NewTestDir("atomic_file_ok");
   const fs::path target = dir / "sub" / "out.txt";
   WriteFileAtomically(target.string(), "done");
   EXPECT_EQ(Contents(target), "done");
@@ -61,7 +48,7 @@ TEST(AtomicFile, WritesIntoNewFoldersAndLeavesNoTemporary) {
 // A short write, as on a full disk: the file size limit makes write(2) fail
 // with EFBIG part way (in a child process, whose limit is its own).
 TEST(AtomicFile, AShortWriteIsAnErrorNamingTheFileAndKeepsTheOldOne) {
-  const fs::path dir = NewDir("short");
+  const fs::path dir = NewTestDir("atomic_file_short");
   const fs::path target = dir / "out.bin";
   std::ofstream(target) << "old";
   const pid_t child = fork();
@@ -71,7 +58,7 @@ TEST(AtomicFile, AShortWriteIsAnErrorNamingTheFileAndKeepsTheOldOne) {
     const rlimit limit{100, 100};
     setrlimit(RLIMIT_FSIZE, &limit);
     const std::string error =
-        ErrorOf([&] { WriteFileAtomically(target.string(), std::string(1000, 'x')); });
+        InvalidArgumentOf([&] { WriteFileAtomically(target.string(), std::string(1000, 'x')); });
     const bool named = error.find("Cannot write " + target.string()) != std::string::npos;
     const bool full = error.find("the disk may be full") != std::string::npos;
     _exit(named && full ? 0 : 1);
@@ -85,12 +72,12 @@ TEST(AtomicFile, AShortWriteIsAnErrorNamingTheFileAndKeepsTheOldOne) {
 }
 
 TEST(AtomicFile, AFileWhereTheFolderShouldBeIsNamed) {
-  const fs::path dir = NewDir("blocked");
+  const fs::path dir = NewTestDir("atomic_file_blocked");
   std::ofstream(dir / "blocker") << "x";
   const std::string target = (dir / "blocker" / "out.bin").string();
-  EXPECT_NE(ErrorOf([&] { WriteFileAtomically(target, "x"); }).find("blocker"),
+  EXPECT_NE(InvalidArgumentOf([&] { WriteFileAtomically(target, "x"); }).find("blocker"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([&] { CheckWritableDir(target); }).find(target), std::string::npos);
+  EXPECT_NE(InvalidArgumentOf([&] { CheckWritableDir(target); }).find(target), std::string::npos);
 }
 
 TEST(AtomicFile, TemporariesAreUniquePerProcessAndCall) {
@@ -101,7 +88,7 @@ TEST(AtomicFile, TemporariesAreUniquePerProcessAndCall) {
 }
 
 TEST(AtomicFile, OnlyTheTemporariesOfDeadProcessesAreStale) {
-  const fs::path dir = NewDir("stale");
+  const fs::path dir = NewTestDir("atomic_file_stale");
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) _exit(0);
@@ -119,7 +106,7 @@ TEST(AtomicFile, OnlyTheTemporariesOfDeadProcessesAreStale) {
 }
 
 TEST(AtomicFile, AWritableFolderPassesItsCheckAndKeepsNoProbe) {
-  const fs::path dir = NewDir("writable") / "new";
+  const fs::path dir = NewTestDir("atomic_file_writable") / "new";
   CheckWritableDir(dir.string());
   EXPECT_TRUE(fs::is_directory(dir));
   EXPECT_TRUE(fs::is_empty(dir));

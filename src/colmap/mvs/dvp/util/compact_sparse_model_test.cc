@@ -18,12 +18,7 @@ namespace fs = std::filesystem;
 using testing::WriteSparseModel;
 
 std::string ErrorOf(const fs::path& dir) {
-  try {
-    ReadCompactSparseModel(dir.string());
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return testing::InvalidArgumentOf([&] { ReadCompactSparseModel(dir.string()); });
 }
 
 void Truncate(const fs::path& path, size_t bytes_off) {

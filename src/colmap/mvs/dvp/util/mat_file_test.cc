@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "colmap/mvs/dvp/util/test_support.h"
 #include "colmap/mvs/mat.h"
 
 namespace colmap {
@@ -13,12 +14,10 @@ namespace mvs {
 namespace dvp {
 namespace {
 
-namespace fs = std::filesystem;
 
+// A path in a fresh folder of its own.
 std::string NewFile(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "dvp_mat_file_test";
-  fs::create_directories(dir);
-  return (dir / name).string();
+  return (testing::NewTestDir("mat_file_" + name) / name).string();
 }
 
 TEST(MatFile, WritesTheBytesOfColmapsMatAndReadsThemBack) {

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "colmap/mvs/dvp/util/test_support.h"
+
 namespace colmap {
 namespace mvs {
 namespace dvp {
@@ -17,11 +19,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A lock file's path, in a fresh folder of its own.
 std::string LockPath(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "dvp_process_lock_test";
-  fs::create_directories(dir);
-  fs::remove(dir / name);
-  return (dir / name).string();
+  return (testing::NewTestDir("process_lock_" + name) / name).string();
 }
 
 TEST(ProcessLock, ASecondHolderIsRefusedByNameUntilTheFirstLetsGo) {

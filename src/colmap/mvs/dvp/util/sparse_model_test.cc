@@ -20,12 +20,7 @@ fs::path WriteModel(const std::string& name, bool text) {
 }
 
 std::string ErrorOf(const fs::path& dir) {
-  try {
-    ReadSparseModel(dir.string());
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return testing::InvalidArgumentOf([&] { ReadSparseModel(dir.string()); });
 }
 
 TEST(SparseModel, ReadsTextAndBinaryModels) {

@@ -6,8 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include <gtest/gtest.h>
-
+#include "colmap/mvs/dvp/util/test_support.h"
 #include "colmap/scene/reconstruction.h"
 
 namespace colmap {
@@ -21,10 +20,7 @@ namespace testing {
 inline std::filesystem::path WriteSparseModel(const std::string& name, bool text,
                                               int num_images = 3, int num_points = 2,
                                               int camera_id = 1) {
-  const std::filesystem::path dir =
-      std::filesystem::path(::testing::TempDir()) / ("dvp_sparse_model_test_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = NewTestDir("sparse_model_" + name);
   Reconstruction rec;
   rec.AddCamera(Camera::CreateFromModelName(camera_id, "PINHOLE", 50, 64, 48));
   for (int i = 1; i <= num_images; ++i) {
