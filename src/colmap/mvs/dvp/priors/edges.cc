@@ -11,6 +11,30 @@ namespace colmap {
 namespace mvs {
 namespace dvp {
 
+namespace {
+
+// The image convolved with the (odd-sized, centred) kernel along its rows
+// (vertical false) or its columns, the border clamped.
+Grid<float> Convolve1D(const Grid<float>& image, const std::vector<float>& kernel,
+                       const bool vertical) {
+  const int radius = static_cast<int>(kernel.size()) / 2;
+  Grid<float> out(image.width, image.height);
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      double v = 0;
+      for (int i = -radius; i <= radius; ++i) {
+        const int xx = vertical ? x : std::clamp(x + i, 0, image.width - 1);
+        const int yy = vertical ? std::clamp(y + i, 0, image.height - 1) : y;
+        v += kernel[i + radius] * image(xx, yy);
+      }
+      out(x, y) = static_cast<float>(v);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 Grid<float> GaussianSmooth(const Grid<float>& image, const double sigma) {
   if (sigma <= 0 || image.Empty()) return image;
   const int radius = std::max(1, static_cast<int>(std::ceil(3 * sigma)));
@@ -22,30 +46,7 @@ Grid<float> GaussianSmooth(const Grid<float>& image, const double sigma) {
     sum += kernel[i + radius];
   }
   for (float& k : kernel) k = static_cast<float>(k / sum);
-
-  Grid<float> tmp(image.width, image.height);
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      double v = 0;
-      for (int i = -radius; i <= radius; ++i) {
-        const int xx = std::clamp(x + i, 0, image.width - 1);
-        v += kernel[i + radius] * image(xx, y);
-      }
-      tmp(x, y) = static_cast<float>(v);
-    }
-  }
-  Grid<float> out(image.width, image.height);
-  for (int y = 0; y < image.height; ++y) {
-    for (int x = 0; x < image.width; ++x) {
-      double v = 0;
-      for (int i = -radius; i <= radius; ++i) {
-        const int yy = std::clamp(y + i, 0, image.height - 1);
-        v += kernel[i + radius] * tmp(x, yy);
-      }
-      out(x, y) = static_cast<float>(v);
-    }
-  }
-  return out;
+  return Convolve1D(Convolve1D(image, kernel, /*vertical=*/false), kernel, /*vertical=*/true);
 }
 
 Grid<float> RobertsMagnitude(const Grid<float>& gray) {

@@ -29,27 +29,23 @@ Grid<float> Ramp(int width, int height) {
   return map;
 }
 
-std::string Bytes(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(file)),
-                     std::istreambuf_iterator<char>());
+// Reading `path` must fail with an error that names it.
+void ExpectUnreadable(const std::string& path) {
+  testing::ExpectThrowNaming([&] { ReadScalarMap(path); }, path);
 }
 
 TEST(MonoDepth, NpyRoundTripsAndMatchesNumpysLayout) {
   const std::string dir = testing::NewTestDir("npy");
   const Grid<float> map = Ramp(5, 3);
   WriteNpy(dir + "/a.npy", map);
-  const std::string bytes = Bytes(dir + "/a.npy");
+  const std::string bytes = testing::FileBytes(dir + "/a.npy");
   // numpy.save: magic, version 1.0, header padded with spaces and a
   // newline so that the data starts at a multiple of 64 (here 128).
   EXPECT_EQ(bytes.substr(0, 8), std::string("\x93NUMPY\x01\x00", 8));
   EXPECT_EQ(bytes.size(), 128u + 5 * 3 * 4);
   EXPECT_EQ(bytes[127], '\n');
   EXPECT_NE(bytes.find("'shape': (3, 5)"), std::string::npos);
-  const Grid<float> read = ReadScalarMap(dir + "/a.npy");
-  EXPECT_EQ(read.width, 5);
-  EXPECT_EQ(read.height, 3);
-  EXPECT_EQ(read.data, map.data);
+  testing::ExpectSameGrid(ReadScalarMap(dir + "/a.npy"), map);
 }
 
 TEST(MonoDepth, NpyAcceptsFloat64AndSqueezedShapes) {
@@ -78,7 +74,7 @@ TEST(MonoDepth, PfmRoundTripsBottomUp) {
   const std::string dir = testing::NewTestDir("pfm");
   const Grid<float> map = Ramp(4, 3);
   WritePfm(dir + "/a.pfm", map);
-  const std::string bytes = Bytes(dir + "/a.pfm");
+  const std::string bytes = testing::FileBytes(dir + "/a.pfm");
   ASSERT_EQ(bytes.substr(0, 10), "Pf\n4 3\n-1\n");
   // The first stored row is the image's bottom row.
   float first = 0;
@@ -100,8 +96,7 @@ TEST(MonoDepth, Png16RoundTripsAndEightBitIsRefused) {
     EXPECT_EQ(read.data[i], static_cast<float>(map.data[i]));
   }
   WriteGrayPng(dir + "/eight.png", Grid<uint8_t>(6, 4, 9));
-  testing::ExpectThrowNaming([&] { ReadScalarMap(dir + "/eight.png"); },
-                    dir + "/eight.png");
+  ExpectUnreadable(dir + "/eight.png");
 }
 
 TEST(MonoDepth, ColmapBinRoundTrips) {
@@ -113,38 +108,30 @@ TEST(MonoDepth, ColmapBinRoundTrips) {
 
 TEST(MonoDepth, BadFilesGiveErrorsNamingThem) {
   const std::string dir = testing::NewTestDir("bad");
-  testing::ExpectThrowNaming([&] { ReadScalarMap(dir + "/none.npy"); },
-                    dir + "/none.npy");
+  ExpectUnreadable(dir + "/none.npy");
 
   WriteNpy(dir + "/cut.npy", Ramp(8, 8));
-  const std::string bytes = Bytes(dir + "/cut.npy");
+  const std::string bytes = testing::FileBytes(dir + "/cut.npy");
   std::ofstream(dir + "/cut.npy", std::ios::binary | std::ios::trunc)
       << bytes.substr(0, bytes.size() - 10);
-  testing::ExpectThrowNaming([&] { ReadScalarMap(dir + "/cut.npy"); },
-                    dir + "/cut.npy");
+  ExpectUnreadable(dir + "/cut.npy");
 
   std::ofstream(dir + "/junk.npy", std::ios::binary) << "hello world";
-  testing::ExpectThrowNaming([&] { ReadScalarMap(dir + "/junk.npy"); },
-                    dir + "/junk.npy");
+  ExpectUnreadable(dir + "/junk.npy");
   std::ofstream(dir + "/junk.pfm", std::ios::binary) << "P6 1 1 255 x";
-  testing::ExpectThrowNaming([&] { ReadScalarMap(dir + "/junk.pfm"); },
-                    dir + "/junk.pfm");
+  ExpectUnreadable(dir + "/junk.pfm");
   std::ofstream(dir + "/junk.png", std::ios::binary) << "not a png";
-  testing::ExpectThrowNaming([&] { ReadScalarMap(dir + "/junk.png"); },
-                    dir + "/junk.png");
+  ExpectUnreadable(dir + "/junk.png");
   std::ofstream(dir + "/map.tiff", std::ios::binary) << "x";
-  testing::ExpectThrowNaming([&] { ReadScalarMap(dir + "/map.tiff"); },
-                    dir + "/map.tiff");
+  ExpectUnreadable(dir + "/map.tiff");
 
   Grid<float> with_nan = Ramp(4, 4);
   with_nan(2, 1) = std::numeric_limits<float>::quiet_NaN();
   WriteNpy(dir + "/nan.npy", with_nan);
-  testing::ExpectThrowNaming([&] { ReadScalarMap(dir + "/nan.npy"); },
-                    dir + "/nan.npy");
+  ExpectUnreadable(dir + "/nan.npy");
   with_nan(2, 1) = std::numeric_limits<float>::infinity();
   WritePfm(dir + "/inf.pfm", with_nan);
-  testing::ExpectThrowNaming([&] { ReadScalarMap(dir + "/inf.pfm"); },
-                    dir + "/inf.pfm");
+  ExpectUnreadable(dir + "/inf.pfm");
 }
 
 TEST(MonoDepth, FindsMapsByImageNameWithOrWithoutExtension) {
@@ -204,12 +191,12 @@ TEST(MonoDepth, InverseDepthConversionMarksInvalidDepth) {
 TEST(MonoDepth, ANegatedMapIsRefusedNamingItsFile) {
   Grid<float> negated(2, 2);
   negated.data = {-0.5f, -0.25f, 0.0f, -1.0f};
-  testing::ExpectThrowNaming([&] { CheckNotNegated(negated, MapKind::kInverseDepth, "m/v.npy"); },
-                    "Depth map m/v.npy holds no positive value (3 of 4 pixels negative");
-  testing::ExpectThrowNaming([&] { CheckNotNegated(negated, MapKind::kInverseDepth, "m/v.npy"); },
-                    "--DvpPriors.mono_depth_type depth");
+  const auto inverse_depth = [&] { CheckNotNegated(negated, MapKind::kInverseDepth, "m/v.npy"); };
+  testing::ExpectThrowNaming(inverse_depth,
+                             "Depth map m/v.npy holds no positive value (3 of 4 pixels negative");
+  testing::ExpectThrowNaming(inverse_depth, "--DvpPriors.mono_depth_type depth");
   testing::ExpectThrowNaming([&] { CheckNotNegated(negated, MapKind::kDepth, "d.bin"); },
-                    "A depth is positive");
+                             "A depth is positive");
 }
 
 TEST(MonoDepth, ZeroAndPartlyNegativeMapsAreNotNegated) {

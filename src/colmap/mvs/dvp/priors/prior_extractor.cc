@@ -82,7 +82,8 @@ ImagePriorInput LoadCoarseInput(const Workspace& workspace,
   input.intrinsics.cy = camera.PrincipalPointY();
 
   std::string depth_path;
-  Grid<float> raw;
+  Grid<float> map;
+  MapKind kind = MapKind::kDepth;
   if (workspace.use_mono) {
     depth_path = FindMonoDepthFile(workspace.mono_dir, image.Name());
     THROW_CHECK(!depth_path.empty())
@@ -91,9 +92,8 @@ ImagePriorInput LoadCoarseInput(const Workspace& workspace,
         << ".{npy,pfm,png,bin} and the same without the image extension). "
            "Run tools/depth_anything_v2.py on the workspace, or pass "
            "--DvpPriors.coarse_depth_source depth_maps.";
-    const Grid<float> map = ReadScalarMap(depth_path);
-    CheckNotNegated(map, workspace.mono_kind, depth_path);
-    raw = ToInverseDepth(map, workspace.mono_kind);
+    map = ReadScalarMap(depth_path);
+    kind = workspace.mono_kind;
   } else {
     depth_path = FindDepthMapFile(workspace.depth_maps_dir, image.Name());
     THROW_CHECK(!depth_path.empty())
@@ -102,11 +102,11 @@ ImagePriorInput LoadCoarseInput(const Workspace& workspace,
         << ".geometric.bin and .photometric.bin). Run patch_match_stereo "
            "first, or provide monocular maps in "
         << workspace.mono_dir << ".";
-    const Grid<float> map = ReadFloatMat(depth_path);
-    CheckNotNegated(map, MapKind::kDepth, depth_path);
-    raw = ToInverseDepth(map, MapKind::kDepth);
+    map = ReadFloatMat(depth_path);
     input.metric = true;
   }
+  CheckNotNegated(map, kind, depth_path);
+  const Grid<float> raw = ToInverseDepth(map, kind);
   input.inverse_depth = ResampleToSize(raw, static_cast<int>(camera.width),
                                        static_cast<int>(camera.height), depth_path);
 

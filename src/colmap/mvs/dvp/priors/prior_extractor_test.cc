@@ -4,6 +4,7 @@
 #include "colmap/mvs/dvp/priors/mono_depth.h"
 #include "colmap/mvs/dvp/priors/prior_io.h"
 #include "colmap/mvs/dvp/priors/test_scenes.h"
+#include "colmap/mvs/dvp/util/test_support.h"
 #include "colmap/mvs/dvp/util/process_lock.h"
 #include "colmap/scene/reconstruction.h"
 
@@ -166,12 +167,8 @@ TEST(PriorExtractor, ResumeRecomputesOutputsThatFailTheCheck) {
   testing::WriteCornerWorkspace(dir, 3, 60, 0.2, 0.3);
   const std::string priors = PriorsDirectory(dir);
   ASSERT_EQ(DvpPriorExtractor(TestOptions(), dir).Run().num_written, 3);
-  const auto bytes = [](const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  };
-  const std::string labels0 = bytes(LabelMapPath(priors, "view_0.png"));
-  const std::string depth1 = bytes(PriorDepthPath(priors, "view_1.png"));
+  const std::string labels0 = testing::FileBytes(LabelMapPath(priors, "view_0.png"));
+  const std::string depth1 = testing::FileBytes(PriorDepthPath(priors, "view_1.png"));
   std::ofstream(LabelMapPath(priors, "view_0.png"), std::ios::binary | std::ios::trunc)
       << labels0.substr(0, labels0.size() / 2);
   WriteFloatMat(PriorDepthPath(priors, "view_1.png"), Grid<float>(30, 20, 1.0f));
@@ -180,8 +177,8 @@ TEST(PriorExtractor, ResumeRecomputesOutputsThatFailTheCheck) {
   const PriorExtractionSummary again = DvpPriorExtractor(TestOptions(), dir).Run();
   EXPECT_EQ(again.num_skipped, 0);
   EXPECT_EQ(again.num_written, 3);
-  EXPECT_TRUE(bytes(LabelMapPath(priors, "view_0.png")) == labels0);
-  EXPECT_TRUE(bytes(PriorDepthPath(priors, "view_1.png")) == depth1);
+  EXPECT_TRUE(testing::FileBytes(LabelMapPath(priors, "view_0.png")) == labels0);
+  EXPECT_TRUE(testing::FileBytes(PriorDepthPath(priors, "view_1.png")) == depth1);
   EXPECT_EQ(CheckPriorOutputs(priors, "view_2.png", 120, 80), "");
 }
 
@@ -234,14 +231,9 @@ TEST(PriorExtractor, BadInputsFailTheirImageByNameAndWriteNothing) {
   // view_4: another aspect ratio; view_5: the image itself is corrupt.
   std::ofstream(dir + "/images/view_5.png", std::ios::trunc) << "garbage";
   fs::remove(mono + "/view_1.npy");
-  {
-    std::ifstream in(mono + "/view_2.npy", std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(in)),
-                            std::istreambuf_iterator<char>());
-    in.close();
-    std::ofstream(mono + "/view_2.npy", std::ios::binary | std::ios::trunc)
-        << bytes.substr(0, bytes.size() / 2);
-  }
+  const std::string npy = testing::FileBytes(mono + "/view_2.npy");
+  std::ofstream(mono + "/view_2.npy", std::ios::binary | std::ios::trunc)
+      << npy.substr(0, npy.size() / 2);
   Grid<float> nan_map(60, 40, 1.0f);
   nan_map(5, 5) = std::numeric_limits<float>::quiet_NaN();
   WriteNpy(mono + "/view_3.npy", nan_map);

@@ -82,11 +82,22 @@ Grid<uint8_t> ReadGrayPng(const std::string& path) {
   return ReadGrayImage(path);
 }
 
-void WriteGrayPng(const std::string& path, const Grid<uint8_t>& image) {
+namespace {
+
+// A bitmap of the image's size for the PNG at `path`.
+template <typename T>
+Bitmap AllocateBitmap(const std::string& path, const Grid<T>& image, const bool as_rgb) {
   Bitmap bitmap;
-  THROW_CHECK(bitmap.Allocate(image.width, image.height, /*as_rgb=*/false))
+  THROW_CHECK(bitmap.Allocate(image.width, image.height, as_rgb))
       << "Cannot allocate a " << image.width << "x" << image.height
       << " image for " << path;
+  return bitmap;
+}
+
+}  // namespace
+
+void WriteGrayPng(const std::string& path, const Grid<uint8_t>& image) {
+  Bitmap bitmap = AllocateBitmap(path, image, /*as_rgb=*/false);
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
       bitmap.SetPixel(x, y, BitmapColor<uint8_t>(image(x, y)));
@@ -96,10 +107,7 @@ void WriteGrayPng(const std::string& path, const Grid<uint8_t>& image) {
 }
 
 void WriteRgbPng(const std::string& path, const Grid<Rgb>& image) {
-  Bitmap bitmap;
-  THROW_CHECK(bitmap.Allocate(image.width, image.height, /*as_rgb=*/true))
-      << "Cannot allocate a " << image.width << "x" << image.height
-      << " image for " << path;
+  Bitmap bitmap = AllocateBitmap(path, image, /*as_rgb=*/true);
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) {
       const Rgb& c = image(x, y);

@@ -34,18 +34,13 @@ TEST(PriorIo, LabelMapRoundTripsInTheColmapMatFormat) {
   EXPECT_FALSE(fs::exists(path + ".tmp"));
 
   // The exact bytes the kernel relies on: ASCII header, float32 LE rows.
-  std::ifstream file(path, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(file)),
-                          std::istreambuf_iterator<char>());
+  const std::string bytes = testing::FileBytes(path);
   std::string expected = "3&2&1&";
   for (const float v : {0.f, 1.f, -1.f, 7.f, 123456.f, 0.f}) expected += Le(v);
   EXPECT_EQ(bytes, expected);
 
-  const LabelMap read = ReadLabelMap(path);
-  EXPECT_EQ(read.width, 3);
-  EXPECT_EQ(read.height, 2);
-  EXPECT_EQ(read.data, labels.data);
-  EXPECT_EQ(read(0, 1), 7);
+  testing::ExpectSameGrid(ReadLabelMap(path), labels);
+  EXPECT_EQ(ReadLabelMap(path)(0, 1), 7);
 }
 
 TEST(PriorIo, ReadLabelMapRejectsBadFilesNamingThem) {
@@ -83,10 +78,7 @@ TEST(PriorIo, FloatMatIsReadableByColmapLayout) {
   Grid<float> depth(4, 3);
   for (size_t i = 0; i < depth.data.size(); ++i) depth.data[i] = 0.25f * i;
   WriteFloatMat(dir + "/d.bin", depth);
-  const Grid<float> read = ReadFloatMat(dir + "/d.bin");
-  EXPECT_EQ(read.width, 4);
-  EXPECT_EQ(read.height, 3);
-  EXPECT_EQ(read.data, depth.data);
+  testing::ExpectSameGrid(ReadFloatMat(dir + "/d.bin"), depth);
 }
 
 TEST(PriorIo, PngsRoundTrip) {
@@ -115,8 +107,7 @@ TEST(PriorIo, FailedWritesLeaveNothingBehind) {
   // A file where a folder should be: the write must fail, naming the path.
   WriteRaw(dir + "/blocker", "x");
   const std::string path = dir + "/blocker/view.png.labels.bin";
-  testing::ExpectThrowNaming([&] { WriteLabelMap(path, LabelMap(2, 2, 0)); },
-                    "blocker");
+  testing::ExpectThrowNaming([&] { WriteLabelMap(path, LabelMap(2, 2, 0)); }, "blocker");
   EXPECT_FALSE(fs::exists(path + ".tmp"));
 }
 

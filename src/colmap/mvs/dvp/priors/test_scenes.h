@@ -47,6 +47,15 @@ Grid<float> RenderInverseDepth(int width,
 // Multiplies each value by (1 + N(0, sigma)), deterministically.
 void AddRelativeNoise(Grid<float>* map, double sigma, unsigned seed);
 
+// Expects `actual` to equal `expected` in size and values: a map read back
+// as it was written.
+template <typename T>
+void ExpectSameGrid(const Grid<T>& actual, const Grid<T>& expected) {
+  EXPECT_EQ(actual.width, expected.width);
+  EXPECT_EQ(actual.height, expected.height);
+  EXPECT_EQ(actual.data, expected.data);
+}
+
 // The indices of all pixels of a width x height image: a region that
 // covers it.
 std::vector<int> AllPixels(int width = kWidth, int height = kHeight);

@@ -113,8 +113,7 @@ class DvpPatchMatchTest : public ::testing::Test {
     for (const char* kind : {"depth_maps", "normal_maps"}) {
       for (const char* type : {"photometric", "geometric"}) {
         for (int i = 0; i < 3; ++i) {
-          std::ifstream in(Map(kind, "view" + std::to_string(i) + ".png", type), std::ios::binary);
-          bytes.emplace_back(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+          bytes.push_back(testing::FileBytes(Map(kind, "view" + std::to_string(i) + ".png", type)));
         }
       }
     }

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <map>
 #include <stdexcept>
+#include <utility>
 
 #include "colmap/math/math.h"
 #include "colmap/mvs/dvp/util/image_name.h"
@@ -71,15 +72,7 @@ std::vector<int> AutoSources(const StereoModel& model, int ref_image_idx,
       candidates.emplace_back(overlap.image_idx, overlap.num_shared_points);
     }
   }
-  // Most shared points first; ties by index, so the order is stable.
-  std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
-    return a.second != b.second ? a.second > b.second : a.first < b.first;
-  });
-  std::vector<int> sources;
-  for (size_t i = 0; i < std::min(max_num, candidates.size()); ++i) {
-    sources.push_back(candidates[i].first);
-  }
-  return sources;
+  return MostSharedFirst(std::move(candidates), max_num);
 }
 
 // The sources of a source line: `__all__`, `__auto__, N` or image names.
@@ -101,6 +94,17 @@ std::vector<int> SourcesOf(const StereoModel& model, const std::string& source_l
 }
 
 }  // namespace
+
+std::vector<int> MostSharedFirst(std::vector<std::pair<int, int>> candidates, size_t max_num) {
+  std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
+    return a.second != b.second ? a.second > b.second : a.first < b.first;
+  });
+  std::vector<int> sources;
+  for (size_t i = 0; i < std::min(max_num, candidates.size()); ++i) {
+    sources.push_back(candidates[i].first);
+  }
+  return sources;
+}
 
 std::vector<StereoProblem> ReadStereoProblems(const StereoModel& model, const std::string& config_path,
                                               double min_triangulation_angle_deg) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "colmap/mvs/dvp/stereo/stereo_model.h"
@@ -24,6 +25,11 @@ struct StereoProblem {
 // reference without a source line. Warns, naming the line, and computes
 // once: a reference listed again (the first entry counts), a source listed
 // twice; a reference listed as its own source is dropped from its sources.
+// Of candidate sources (image index, shared points), the indices of the
+// `max_num` that share most points, most first; ties by index, so the
+// order is stable.
+std::vector<int> MostSharedFirst(std::vector<std::pair<int, int>> candidates, size_t max_num);
+
 std::vector<StereoProblem> ReadStereoProblems(const StereoModel& model, const std::string& config_path,
                                               double min_triangulation_angle_deg);
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -158,7 +159,7 @@ TEST_P(StereoModelTest, OverlapsAreMvsModelsSharedPointsAndAngles) {
 
 // What ReadStereoProblems made of mvs::Model before StereoModel: per
 // reference, the images of a sufficient angle, most shared points first,
-// ties by index.
+// ties by index (MostSharedFirst: the test is of the overlaps and angles).
 std::vector<int> AutoSourcesFromMvsModel(const Model& model, int ref, size_t num,
                                          double min_angle_deg) {
   const auto shared = model.ComputeSharedPoints();
@@ -169,14 +170,7 @@ std::vector<int> AutoSourcesFromMvsModel(const Model& model, int ref, size_t num
       candidates.emplace_back(idx, count);
     }
   }
-  std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) {
-    return a.second != b.second ? a.second > b.second : a.first < b.first;
-  });
-  std::vector<int> sources;
-  for (size_t i = 0; i < std::min(num, candidates.size()); ++i) {
-    sources.push_back(candidates[i].first);
-  }
-  return sources;
+  return MostSharedFirst(std::move(candidates), num);
 }
 
 TEST_P(StereoModelTest, AutoProblemsAreThoseOfMvsModel) {

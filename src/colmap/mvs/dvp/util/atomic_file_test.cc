@@ -22,11 +22,6 @@ namespace fs = std::filesystem;
 using testing::InvalidArgumentOf;
 using testing::NewTestDir;
 
-std::string Contents(const fs::path& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 int NumTemporaries(const fs::path& dir) {
   int n = 0;
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
@@ -39,9 +34,9 @@ TEST(AtomicFile, WritesIntoNewFoldersAndLeavesNoTemporary) {
   const fs::path dir = NewTestDir("atomic_file_ok");
   const fs::path target = dir / "sub" / "out.txt";
   WriteFileAtomically(target.string(), "done");
-  EXPECT_EQ(Contents(target), "done");
+  EXPECT_EQ(testing::FileBytes(target), "done");
   WriteFileAtomically(target.string(), "again");
-  EXPECT_EQ(Contents(target), "again");
+  EXPECT_EQ(testing::FileBytes(target), "again");
   EXPECT_EQ(NumTemporaries(dir), 0);
 }
 
@@ -67,7 +62,7 @@ TEST(AtomicFile, AShortWriteIsAnErrorNamingTheFileAndKeepsTheOldOne) {
   ASSERT_EQ(waitpid(child, &status, 0), child);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0) << "the error did not name the file and a full disk";
-  EXPECT_EQ(Contents(target), "old");
+  EXPECT_EQ(testing::FileBytes(target), "old");
   EXPECT_EQ(NumTemporaries(dir), 0);
 }
 

@@ -15,8 +15,6 @@ namespace dvp {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::InvalidArgumentOf;
-using testing::NewTestDir;
 
 // A 4x3 gray ramp: the value at (x, y) is 20 * (y * 4 + x).
 std::string WriteRamp(const fs::path& dir) {
@@ -30,7 +28,7 @@ std::string WriteRamp(const fs::path& dir) {
 }
 
 TEST(GrayImage, ReadsRowMajorTopRowFirst) {
-  const Grid<uint8_t> image = ReadGrayImage(WriteRamp(NewTestDir("gray_image_ramp")));
+  const Grid<uint8_t> image = ReadGrayImage(WriteRamp(testing::NewTestDir("gray_image_ramp")));
   ASSERT_EQ(image.width, 4);
   ASSERT_EQ(image.height, 3);
   for (int y = 0; y < 3; ++y)
@@ -38,7 +36,7 @@ TEST(GrayImage, ReadsRowMajorTopRowFirst) {
 }
 
 TEST(GrayImage, ResizesOnlyWhenTheSizeDiffers) {
-  const std::string path = WriteRamp(NewTestDir("gray_image_resize"));
+  const std::string path = WriteRamp(testing::NewTestDir("gray_image_resize"));
   EXPECT_EQ(ReadGrayImage(path, 4, 3, 4, 3).data, ReadGrayImage(path).data);
   const Grid<uint8_t> half = ReadGrayImage(path, 4, 3, 2, 2);
   EXPECT_EQ(half.width, 2);
@@ -46,24 +44,25 @@ TEST(GrayImage, ResizesOnlyWhenTheSizeDiffers) {
 }
 
 TEST(GrayImage, AFileOfAnotherSizeThanItsCameraIsNamedNotRescaled) {
-  const std::string path = WriteRamp(NewTestDir("gray_image_mismatch"));
+  const std::string path = WriteRamp(testing::NewTestDir("gray_image_mismatch"));
   const std::string error =
-      InvalidArgumentOf([&] { ReadGrayImage(path, 8, 6, 8, 6, "Re-run it."); });
+      testing::InvalidArgumentOf([&] { ReadGrayImage(path, 8, 6, 8, 6, "Re-run it."); });
   EXPECT_NE(error.find(path + " is 4x3 but its camera in sparse/ is 8x6"), std::string::npos)
       << error;
   EXPECT_NE(error.find("Re-run it."), std::string::npos) << error;
 }
 
 TEST(GrayImage, MissingAndCorruptFilesAreNamedWithTheHint) {
-  const fs::path dir = NewTestDir("gray_image_bad");
+  const fs::path dir = testing::NewTestDir("gray_image_bad");
   const std::string missing = (dir / "none.png").string();
   const std::string error =
-      InvalidArgumentOf([&] { ReadGrayImage(missing, "Run the undistorter."); });
+      testing::InvalidArgumentOf([&] { ReadGrayImage(missing, "Run the undistorter."); });
   EXPECT_NE(error.find(missing + " is missing"), std::string::npos) << error;
   EXPECT_NE(error.find("Run the undistorter."), std::string::npos) << error;
   const std::string corrupt = (dir / "junk.png").string();
   std::ofstream(corrupt) << "not a png";
-  EXPECT_NE(InvalidArgumentOf([&] { ReadGrayImage(corrupt); }).find(corrupt), std::string::npos);
+  EXPECT_NE(testing::InvalidArgumentOf([&] { ReadGrayImage(corrupt); }).find(corrupt),
+            std::string::npos);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 
 #include <signal.h>
 
+#include <string>
+
 #include <gtest/gtest.h>
 
 namespace colmap {
@@ -10,24 +12,25 @@ namespace mvs {
 namespace dvp {
 namespace {
 
-TEST(InterruptDeathTest, SigtermEndsWithOneLineAndStatus143) {
+// The command ends with status 128 + signal and one line that names the
+// signal and how to resume.
+void ExpectQuietExitOn(int signal, const std::string& name) {
   EXPECT_EXIT(
       {
         ExitQuietlyOnInterrupt("dvp_test_command");
-        raise(SIGTERM);
+        raise(signal);
       },
-      ::testing::ExitedWithCode(128 + SIGTERM),
-      "^dvp_test_command interrupted \\(SIGTERM\\); rerun the same command to resume\\.\n$");
+      ::testing::ExitedWithCode(128 + signal),
+      "^dvp_test_command interrupted \\(" + name +
+          "\\); rerun the same command to resume\\.\n$");
+}
+
+TEST(InterruptDeathTest, SigtermEndsWithOneLineAndStatus143) {
+  ExpectQuietExitOn(SIGTERM, "SIGTERM");
 }
 
 TEST(InterruptDeathTest, SigintEndsWithOneLineAndStatus130) {
-  EXPECT_EXIT(
-      {
-        ExitQuietlyOnInterrupt("dvp_test_command");
-        raise(SIGINT);
-      },
-      ::testing::ExitedWithCode(128 + SIGINT),
-      "^dvp_test_command interrupted \\(SIGINT\\); rerun the same command to resume\\.\n$");
+  ExpectQuietExitOn(SIGINT, "SIGINT");
 }
 
 }  // namespace

@@ -30,11 +30,7 @@ TEST(MatFile, WritesTheBytesOfColmapsMatAndReadsThemBack) {
     for (int y = 0; y < 2; ++y)
       for (int x = 0; x < 3; ++x) reference.Set(y, x, c, mat.data[(c * 2 + y) * 3 + x]);
   reference.Write(colmaps);
-  const auto bytes = [](const std::string& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  };
-  EXPECT_EQ(bytes(ours), bytes(colmaps));
+  EXPECT_EQ(testing::FileBytes(ours), testing::FileBytes(colmaps));
   const FloatMat back = ReadMatFile(ours, "test map");
   EXPECT_EQ(back.width, 3);
   EXPECT_EQ(back.height, 2);

@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <vector>
 
 namespace colmap {
@@ -46,6 +48,11 @@ std::filesystem::path NewTestDir(const std::string& name) {
   }
   TestDirs().push_back(dir);
   return dir;
+}
+
+std::string FileBytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 std::string InvalidArgumentOf(const std::function<void()>& f) {

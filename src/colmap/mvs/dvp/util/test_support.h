@@ -21,6 +21,9 @@ namespace testing {
 // within one test binary.
 std::filesystem::path NewTestDir(const std::string& name);
 
+// The bytes of a file ("" when it cannot be read).
+std::string FileBytes(const std::filesystem::path& path);
+
 // The message of the std::invalid_argument that `f` throws; empty when it
 // throws none.
 std::string InvalidArgumentOf(const std::function<void()>& f);
