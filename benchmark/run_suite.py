@@ -249,37 +249,51 @@ def fmt_f1(metrics):
     return "%s (%s–%s)" % (fmt(metrics["f1"]), fmt(spread[0]), fmt(spread[1]))
 
 
+def difference(metrics, base, key):
+    """metrics[key] - base[key], None where either is missing."""
+    if metrics.get(key) is None or base.get(key) is None:
+        return None
+    return metrics[key] - base[key]
+
+
+def scenes_with_results(scenes, table, kind):
+    """The names of the suite's scenes of `kind` that have results, and the
+    names of the methods that ran on any of them."""
+    names = [s.name for s in scenes if s.kind == kind and s.name in table]
+    return names, method_names({n: table[n] for n in names})
+
+
+def results(scene_names, table, methods, baseline):
+    """(scene, method, its metrics, the baseline's metrics) of each result,
+    scene by scene in suite order."""
+    for scene in scene_names:
+        base = table[scene].get(baseline, {})
+        for name in methods:
+            metrics = table[scene].get(name)
+            if metrics is not None:
+                yield scene, name, metrics, base
+
+
 def generated_section(scenes, table, baseline):
-    gen = [s.name for s in scenes if s.kind == "gen" and s.name in table]
+    gen, names = scenes_with_results(scenes, table, "gen")
     if not gen:
         return [], {}
-    names = method_names({n: table[n] for n in gen})
     header = ["scene", "method", "F1 2 cm", "F1 10 cm",
               "textureless comp 2 cm", "fattened at edges %",
               "F1 2 cm − %s" % baseline, "kernel s", "peak GPU MiB"]
     rows = []
-    for scene in gen:
-        base = table[scene].get(baseline, {})
-        for name in names:
-            m = table[scene].get(name)
-            if m is None:
-                continue
-            delta = (m["f1"] - base["f1"]) if (
-                m.get("f1") is not None and base.get("f1") is not None) else None
-            rows.append([scene, name, fmt_f1(m), fmt(m["f1_wide"]),
-                         fmt(m["textureless"]), fmt(m.get("fattening"), 1),
-                         fmt(delta) if name != baseline else "",
-                         fmt(m["kernel_seconds"], 1),
-                         fmt(m["peak_gpu_mib"], 0)])
+    for scene, name, m, base in results(gen, table, names, baseline):
+        rows.append([scene, name, fmt_f1(m), fmt(m["f1_wide"]),
+                     fmt(m["textureless"]), fmt(m.get("fattening"), 1),
+                     fmt(difference(m, base, "f1")) if name != baseline else "",
+                     fmt(m["kernel_seconds"], 1),
+                     fmt(m["peak_gpu_mib"], 0)])
     summary = {}
     summary_rows = []
     for name in names:
         f1 = [table[s].get(name, {}).get("f1") for s in gen]
-        deltas = []
-        for s in gen:
-            mine = table[s].get(name, {}).get("f1")
-            base = table[s].get(baseline, {}).get("f1")
-            deltas.append(None if mine is None or base is None else mine - base)
+        deltas = [difference(table[s].get(name, {}), table[s].get(baseline, {}), "f1")
+                  for s in gen]
         tl = [table[s].get(name, {}).get("textureless") for s in gen]
         # The ratio compares the two methods on the scenes both have.
         paired = [s for s in gen
@@ -318,40 +332,32 @@ def generated_section(scenes, table, baseline):
 
 
 def real_section(scenes, table, baseline):
-    real = [s.name for s in scenes if s.kind == "real" and s.name in table]
+    real, names = scenes_with_results(scenes, table, "real")
     if not real:
         return [], {}
-    names = method_names({n: table[n] for n in real})
     header = ["scene", "method", "coverage %", "agreement %",
               "agreement − %s" % baseline, "fused points",
               "fused points / %s" % baseline, "kernel s", "peak GPU MiB"]
     rows = []
     summary = {name: {"min_delta_agreement": None, "min_points_ratio": None}
                for name in names}
-    for scene in real:
-        base = table[scene].get(baseline, {})
-        for name in names:
-            m = table[scene].get(name)
-            if m is None:
-                continue
-            delta = (m["agreement"] - base["agreement"]) if (
-                m.get("agreement") is not None and
-                base.get("agreement") is not None) else None
-            ratio = (m["fused_points"] / base["fused_points"]) if (
-                m.get("fused_points") is not None and
-                base.get("fused_points")) else None
-            entry = summary[name]
-            for key, value in (("min_delta_agreement", delta),
-                               ("min_points_ratio", ratio)):
-                if value is not None and (entry[key] is None or
-                                          value < entry[key]):
-                    entry[key] = value
-            rows.append([scene, name, fmt(m["coverage"]), fmt(m["agreement"]),
-                         fmt(delta) if name != baseline else "",
-                         rb.format_count(m["fused_points"]),
-                         fmt(ratio) if name != baseline else "",
-                         fmt(m["kernel_seconds"], 1),
-                         fmt(m["peak_gpu_mib"], 0)])
+    for scene, name, m, base in results(real, table, names, baseline):
+        delta = difference(m, base, "agreement")
+        ratio = (m["fused_points"] / base["fused_points"]) if (
+            m.get("fused_points") is not None and
+            base.get("fused_points")) else None
+        entry = summary[name]
+        for key, value in (("min_delta_agreement", delta),
+                           ("min_points_ratio", ratio)):
+            if value is not None and (entry[key] is None or
+                                      value < entry[key]):
+                entry[key] = value
+        rows.append([scene, name, fmt(m["coverage"]), fmt(m["agreement"]),
+                     fmt(delta) if name != baseline else "",
+                     rb.format_count(m["fused_points"]),
+                     fmt(ratio) if name != baseline else "",
+                     fmt(m["kernel_seconds"], 1),
+                     fmt(m["peak_gpu_mib"], 0)])
     return ["## Real scenes (no ground truth)", "",
             rb.markdown_table(header, rows)], summary
 

@@ -40,6 +40,12 @@ std::set<std::string> ResolvePreviewViews(const EvaluationOptions& options,
   return std::set<std::string>(names.begin(), names.end());
 }
 
+// The values as an array; null when there are none (a scene without
+// textureless ground truth).
+Json ArrayOrNull(const std::vector<double>& values) {
+  return values.empty() ? Json() : Json(values);
+}
+
 Json DepthViewToJson(const ViewDepthMetrics& view) {
   Json json = Json::Object();
   json.Set("name", view.name);
@@ -48,10 +54,7 @@ Json DepthViewToJson(const ViewDepthMetrics& view) {
   json.Set("num_textureless_pixels", view.num_textureless_pixels);
   json.Set("coverage", view.coverage);
   json.Set("completeness", view.completeness);
-  json.Set("textureless_completeness",
-           view.textureless_completeness.empty()
-               ? Json()
-               : Json(view.textureless_completeness));
+  json.Set("textureless_completeness", ArrayOrNull(view.textureless_completeness));
   json.Set("accuracy", view.accuracy);
   json.Set("mean_absolute_error", view.mean_absolute_error);
   json.Set("mean_normal_error_deg", view.mean_normal_error_deg);
@@ -308,10 +311,7 @@ Json ReportToJson(const EvaluationReport& report,
     cloud_json.Set("accuracy", cloud.accuracy);
     cloud_json.Set("completeness", cloud.completeness);
     cloud_json.Set("f1", cloud.f1);
-    cloud_json.Set("textureless_completeness",
-                   cloud.textureless_completeness.empty()
-                       ? Json()
-                       : Json(cloud.textureless_completeness));
+    cloud_json.Set("textureless_completeness", ArrayOrNull(cloud.textureless_completeness));
     json.Set("cloud", cloud_json);
 
     Json depth = Json::Object();

@@ -14,7 +14,6 @@ namespace colmap {
 namespace dvp_bench {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kMaxStationTries = 2000;
 // Cameras keep this far from every object and wall, so no view starts with
 // a surface right in front of the lens.
@@ -83,7 +82,7 @@ CameraIntrinsics CameraIntrinsics::FromFov(const int width,
   CameraIntrinsics camera;
   camera.width = width;
   camera.height = height;
-  camera.fx = 0.5 * width / std::tan(0.5 * fov_deg * kPi / 180.0);
+  camera.fx = 0.5 * width / std::tan(0.5 * fov_deg * M_PI / 180.0);
   camera.fy = camera.fx;
   camera.cx = 0.5 * width;
   camera.cy = 0.5 * height;
@@ -142,7 +141,7 @@ StationSpot InterestSpot(const InterestPoint& interest,
   const double min_distance = closeup ? 1.0 : (tiny ? 2.0 : 2.2);
   const double max_distance = closeup ? 1.6 : (tiny ? 2.6 : 3.2);
   const double max_yaw =
-      (closeup ? 20.0 : (tiny ? 25.0 : 35.0)) * kPi / 180.0;
+      (closeup ? 20.0 : (tiny ? 25.0 : 35.0)) * M_PI / 180.0;
   const double yaw = rng->Uniform(-max_yaw, max_yaw);
   const Eigen::Vector3d dir =
       Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * interest.facing;
@@ -190,7 +189,7 @@ StationSpot CorridorSpot(const Scene& scene,
       lo.x() + 0.8 + length * (station + rng->Uniform(0.0, 1.0)) / num_stations;
   spot.center.y() = 0.5 * (lo.y() + hi.y()) + rng->Uniform(-0.15, 0.15);
   spot.center.z() = rng->Uniform(1.45, 1.7);
-  const double yaw = rng->Uniform(-30.0, 30.0) * kPi / 180.0;
+  const double yaw = rng->Uniform(-30.0, 30.0) * M_PI / 180.0;
   const Eigen::Vector3d dir =
       Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
       (forward * Eigen::Vector3d::UnitX());
@@ -236,7 +235,7 @@ bool PlaceStationGroup(const Scene& scene,
                               jitter.y() * forward +
                               jitter.z() * Eigen::Vector3d::UnitZ();
     const Eigen::Vector3d look = spot.aim + rng->UniformVector(-0.05, 0.05);
-    const double roll = rng->Uniform(-2.0, 2.0) * kPi / 180.0;
+    const double roll = rng->Uniform(-2.0, 2.0) * M_PI / 180.0;
     if (!FreeCameraSpot(scene, c) ||
         (!spot.object_name.empty() &&
          !SeesAim(scene, c, look, spot.object_name))) {

@@ -117,9 +117,10 @@ class TinyScene : public ::testing::Test {
     return ids;
   }
 
-  static mvs::Mat<float> ReadMat(const std::string& relative) {
+  // The ground-truth map gt/<kind>/<image>.bin.
+  static mvs::Mat<float> ReadGt(const std::string& kind, const std::string& image_name) {
     mvs::Mat<float> mat;
-    mat.Read(*dir_ + "/" + relative);
+    mat.Read(*dir_ + "/gt/" + kind + "/" + image_name + ".bin");
     return mat;
   }
 
@@ -184,11 +185,9 @@ TEST_F(TinyScene, GtDepthAndNormalsMatchTheAnalyticSurfaces) {
   for (const image_t id : ImageIds()) {
     const Image& image = sparse_->Image(id);
     const ImageFrame frame = FrameOf(image);
-    const mvs::Mat<float> depth = ReadMat("gt/depth_maps/" + image.Name() + ".bin");
-    const mvs::Mat<float> normals =
-        ReadMat("gt/normal_maps/" + image.Name() + ".bin");
-    const mvs::Mat<float> segments =
-        ReadMat("gt/segments/" + image.Name() + ".bin");
+    const mvs::Mat<float> depth = ReadGt("depth_maps", image.Name());
+    const mvs::Mat<float> normals = ReadGt("normal_maps", image.Name());
+    const mvs::Mat<float> segments = ReadGt("segments", image.Name());
     ASSERT_EQ(depth.GetWidth(), camera.width);
     ASSERT_EQ(depth.GetHeight(), camera.height);
     ASSERT_EQ(depth.GetDepth(), 1u);
@@ -238,7 +237,7 @@ TEST_F(TinyScene, SparseTracksReprojectAndAreVisible) {
   const Camera& camera = sparse_->Camera(1);
   std::map<image_t, mvs::Mat<float>> depths;
   for (const image_t id : ImageIds()) {
-    depths[id] = ReadMat("gt/depth_maps/" + sparse_->Image(id).Name() + ".bin");
+    depths[id] = ReadGt("depth_maps", sparse_->Image(id).Name());
   }
   size_t num_observations = 0;
   size_t num_depth_agree = 0;
@@ -284,7 +283,7 @@ TEST_F(TinyScene, TexturelessMaskCoversTheRoomSurfacesAndTheyAreFlat) {
     Bitmap mask, rgb;
     ASSERT_TRUE(mask.Read(*dir_ + "/gt/textureless/" + name + ".png", false));
     ASSERT_TRUE(rgb.Read(*dir_ + "/images/" + name, true));
-    const mvs::Mat<float> segments = ReadMat("gt/segments/" + name + ".bin");
+    const mvs::Mat<float> segments = ReadGt("segments", name);
     size_t num_textureless = 0;
     for (int row = 0; row < mask.Height(); ++row) {
       for (int col = 0; col < mask.Width(); ++col) {
@@ -334,9 +333,8 @@ TEST_F(TinyScene, ShadowsDarkenPartsOfTheTexturelessSurfaces) {
   for (const image_t id : ImageIds()) {
     const Image& image = sparse_->Image(id);
     const ImageFrame frame = FrameOf(image);
-    const mvs::Mat<float> depth = ReadMat("gt/depth_maps/" + image.Name() + ".bin");
-    const mvs::Mat<float> normals =
-        ReadMat("gt/normal_maps/" + image.Name() + ".bin");
+    const mvs::Mat<float> depth = ReadGt("depth_maps", image.Name());
+    const mvs::Mat<float> normals = ReadGt("normal_maps", image.Name());
     Bitmap mask, rgb;
     ASSERT_TRUE(mask.Read(*dir_ + "/gt/textureless/" + image.Name() + ".png",
                           false));
@@ -392,7 +390,7 @@ TEST_F(TinyScene, MonoDepthIsAffineInInverseGtDepth) {
     const std::string header = NpyHeaderFloat32(h, w);
     ASSERT_EQ(npy.substr(0, header.size()), header) << stem;
     ASSERT_EQ(npy.size(), header.size() + sizeof(float) * w * h);
-    const mvs::Mat<float> depth = ReadMat("gt/depth_maps/" + name + ".bin");
+    const mvs::Mat<float> depth = ReadGt("depth_maps", name);
 
     // Least-squares fit mono = alpha / z + beta away from depth edges.
     double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;

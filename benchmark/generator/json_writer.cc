@@ -28,40 +28,34 @@ void JsonWriter::BeforeValue() {
   }
 }
 
-void JsonWriter::BeginObject() {
+void JsonWriter::Open(const char bracket) {
   BeforeValue();
-  out_.push_back('{');
+  out_.push_back(bracket);
   empty_.push_back(true);
 }
 
-void JsonWriter::EndObject() {
+void JsonWriter::Close(const char bracket) {
   THROW_CHECK(!empty_.empty());
   const bool was_empty = empty_.back();
   empty_.pop_back();
   if (!was_empty) {
     Newline();
   }
-  out_.push_back('}');
+  out_.push_back(bracket);
+}
+
+void JsonWriter::BeginObject() { Open('{'); }
+
+void JsonWriter::EndObject() {
+  Close('}');
   if (empty_.empty()) {
     out_.push_back('\n');
   }
 }
 
-void JsonWriter::BeginArray() {
-  BeforeValue();
-  out_.push_back('[');
-  empty_.push_back(true);
-}
+void JsonWriter::BeginArray() { Open('['); }
 
-void JsonWriter::EndArray() {
-  THROW_CHECK(!empty_.empty());
-  const bool was_empty = empty_.back();
-  empty_.pop_back();
-  if (!was_empty) {
-    Newline();
-  }
-  out_.push_back(']');
-}
+void JsonWriter::EndArray() { Close(']'); }
 
 void JsonWriter::Key(const std::string& key) {
   BeforeValue();

@@ -33,6 +33,9 @@ class JsonWriter {
   const std::string& str() const { return out_; }
 
  private:
+  // Opens and closes an object or array, `bracket` its bracket.
+  void Open(char bracket);
+  void Close(char bracket);
   void BeforeValue();
   void Newline();
   void AppendQuoted(const std::string& value);

@@ -27,6 +27,30 @@ std::vector<double> GaussianKernel(const double sigma) {
   return kernel;
 }
 
+// The image convolved with the (odd-sized, centred) kernel along its rows
+// (vertical false) or its columns, the border clamped.
+std::vector<double> Convolve1D(const std::vector<double>& image,
+                               const int width,
+                               const int height,
+                               const std::vector<double>& kernel,
+                               const bool vertical) {
+  const int radius = static_cast<int>(kernel.size() / 2);
+  std::vector<double> out(image.size());
+#pragma omp parallel for schedule(static)
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      double sum = 0.0;
+      for (int k = -radius; k <= radius; ++k) {
+        const int xx = vertical ? x : std::clamp(x + k, 0, width - 1);
+        const int yy = vertical ? std::clamp(y + k, 0, height - 1) : y;
+        sum += kernel[k + radius] * image[static_cast<size_t>(yy) * width + xx];
+      }
+      out[static_cast<size_t>(y) * width + x] = sum;
+    }
+  }
+  return out;
+}
+
 // Separable blur with clamped borders.
 std::vector<double> Blur(const std::vector<double>& image,
                          const int width,
@@ -36,33 +60,8 @@ std::vector<double> Blur(const std::vector<double>& image,
     return image;
   }
   const std::vector<double> kernel = GaussianKernel(sigma);
-  const int radius = static_cast<int>(kernel.size() / 2);
-  std::vector<double> horizontal(image.size());
-#pragma omp parallel for schedule(static)
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      double sum = 0.0;
-      for (int k = -radius; k <= radius; ++k) {
-        const int xx = std::clamp(x + k, 0, width - 1);
-        sum += kernel[k + radius] * image[static_cast<size_t>(y) * width + xx];
-      }
-      horizontal[static_cast<size_t>(y) * width + x] = sum;
-    }
-  }
-  std::vector<double> out(image.size());
-#pragma omp parallel for schedule(static)
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      double sum = 0.0;
-      for (int k = -radius; k <= radius; ++k) {
-        const int yy = std::clamp(y + k, 0, height - 1);
-        sum += kernel[k + radius] *
-               horizontal[static_cast<size_t>(yy) * width + x];
-      }
-      out[static_cast<size_t>(y) * width + x] = sum;
-    }
-  }
-  return out;
+  return Convolve1D(Convolve1D(image, width, height, kernel, /*vertical=*/false),
+                    width, height, kernel, /*vertical=*/true);
 }
 
 double Bilinear(const std::vector<double>& image,

@@ -50,13 +50,18 @@ bool IntersectSlabs(const Eigen::Vector3d& o,
   return *t_near <= *t_far;
 }
 
-bool IntersectBoxLocal(const Shape& s,
-                       const Eigen::Vector3d& o,
-                       const Eigen::Vector3d& d,
-                       double t_min,
-                       double t_max,
-                       ShapeHit* hit,
+// A ray in a shape's local frame, and the range of t it looks in.
+struct LocalRay {
+  Eigen::Vector3d o;
+  Eigen::Vector3d d;
+  double t_min;
+  double t_max;
+};
+
+bool IntersectBoxLocal(const Shape& s, const LocalRay& ray, ShapeHit* hit,
                        Eigen::Vector3d* n) {
+  const Eigen::Vector3d& o = ray.o;
+  const Eigen::Vector3d& d = ray.d;
   double t_near, t_far;
   int axis_near, axis_far;
   if (!IntersectSlabs(o, d, s.half_size, &t_near, &axis_near, &t_far,
@@ -64,7 +69,7 @@ bool IntersectBoxLocal(const Shape& s,
     return false;
   }
   if (s.type == ShapeType::kBox) {
-    if (axis_near < 0 || t_near <= t_min || t_near >= t_max) {
+    if (axis_near < 0 || t_near <= ray.t_min || t_near >= ray.t_max) {
       return false;
     }
     const bool moving_negative = d(axis_near) < 0.0;
@@ -73,7 +78,7 @@ bool IntersectBoxLocal(const Shape& s,
     *n = Eigen::Vector3d::Zero();
     (*n)(axis_near) = moving_negative ? 1.0 : -1.0;
   } else {
-    if (axis_far < 0 || t_far <= t_min || t_far >= t_max) {
+    if (axis_far < 0 || t_far <= ray.t_min || t_far >= ray.t_max) {
       return false;
     }
     const bool moving_positive = d(axis_far) > 0.0;
@@ -85,18 +90,15 @@ bool IntersectBoxLocal(const Shape& s,
   return true;
 }
 
-bool IntersectQuadLocal(const Shape& s,
-                        const Eigen::Vector3d& o,
-                        const Eigen::Vector3d& d,
-                        double t_min,
-                        double t_max,
-                        ShapeHit* hit,
+bool IntersectQuadLocal(const Shape& s, const LocalRay& ray, ShapeHit* hit,
                         Eigen::Vector3d* n) {
+  const Eigen::Vector3d& o = ray.o;
+  const Eigen::Vector3d& d = ray.d;
   if (std::abs(d.z()) < kParallelEps) {
     return false;
   }
   const double t = -o.z() / d.z();
-  if (t <= t_min || t >= t_max) {
+  if (t <= ray.t_min || t >= ray.t_max) {
     return false;
   }
   const double x = o.x() + t * d.x();
@@ -110,17 +112,14 @@ bool IntersectQuadLocal(const Shape& s,
   return true;
 }
 
-bool IntersectCylinderLocal(const Shape& s,
-                            const Eigen::Vector3d& o,
-                            const Eigen::Vector3d& d,
-                            double t_min,
-                            double t_max,
-                            ShapeHit* hit,
+bool IntersectCylinderLocal(const Shape& s, const LocalRay& ray, ShapeHit* hit,
                             Eigen::Vector3d* n) {
+  const Eigen::Vector3d& o = ray.o;
+  const Eigen::Vector3d& d = ray.d;
   const double r = s.half_size.x();
   const double hl = s.half_size.z();
   bool found = false;
-  double best = t_max;
+  double best = ray.t_max;
 
   // A ray enters a convex solid only once, either through the side or a cap.
   const double a = d.x() * d.x() + d.y() * d.y();
@@ -131,7 +130,7 @@ bool IntersectCylinderLocal(const Shape& s,
     if (disc >= 0.0) {
       const double t = (-b - std::sqrt(disc)) / a;
       const double z = o.z() + t * d.z();
-      if (t > t_min && t < best && std::abs(z) <= hl) {
+      if (t > ray.t_min && t < best && std::abs(z) <= hl) {
         best = t;
         found = true;
         hit->face = 0;
@@ -143,7 +142,7 @@ bool IntersectCylinderLocal(const Shape& s,
     // Entering through the -z cap needs d.z > 0, through the +z cap d.z < 0.
     const double cap_z = d.z() > 0.0 ? -hl : hl;
     const double t = (cap_z - o.z()) / d.z();
-    if (t > t_min && t < best) {
+    if (t > ray.t_min && t < best) {
       const double x = o.x() + t * d.x();
       const double y = o.y() + t * d.y();
       if (x * x + y * y <= r * r) {
@@ -160,13 +159,10 @@ bool IntersectCylinderLocal(const Shape& s,
   return found;
 }
 
-bool IntersectSphereLocal(const Shape& s,
-                          const Eigen::Vector3d& o,
-                          const Eigen::Vector3d& d,
-                          double t_min,
-                          double t_max,
-                          ShapeHit* hit,
+bool IntersectSphereLocal(const Shape& s, const LocalRay& ray, ShapeHit* hit,
                           Eigen::Vector3d* n) {
+  const Eigen::Vector3d& o = ray.o;
+  const Eigen::Vector3d& d = ray.d;
   const double r = s.half_size.x();
   const double b = o.dot(d);
   const double c = o.squaredNorm() - r * r;
@@ -175,7 +171,7 @@ bool IntersectSphereLocal(const Shape& s,
     return false;
   }
   const double t = -b - std::sqrt(disc);
-  if (t <= t_min || t >= t_max) {
+  if (t <= ray.t_min || t >= ray.t_max) {
     return false;
   }
   hit->t = t;
@@ -228,6 +224,16 @@ Eigen::Vector3d ClosestLocalPoint(const Shape& s,
   return x;
 }
 
+Shape MakeShape(const ShapeType type, const Eigen::Vector3d& center,
+                const Eigen::Matrix3d& rotation, const Eigen::Vector3d& half_size) {
+  Shape s;
+  s.type = type;
+  s.center = center;
+  s.rotation = rotation;
+  s.half_size = half_size;
+  return s;
+}
+
 }  // namespace
 
 const char* ShapeTypeName(const ShapeType type) {
@@ -249,53 +255,34 @@ const char* ShapeTypeName(const ShapeType type) {
 Shape Shape::Box(const Eigen::Vector3d& center,
                  const Eigen::Matrix3d& rotation,
                  const Eigen::Vector3d& half_size) {
-  Shape s;
-  s.type = ShapeType::kBox;
-  s.center = center;
-  s.rotation = rotation;
-  s.half_size = half_size;
-  return s;
+  return MakeShape(ShapeType::kBox, center, rotation, half_size);
 }
 
 Shape Shape::Room(const Eigen::Vector3d& min_corner,
                   const Eigen::Vector3d& max_corner) {
-  Shape s;
-  s.type = ShapeType::kRoom;
-  s.center = 0.5 * (min_corner + max_corner);
-  s.half_size = 0.5 * (max_corner - min_corner);
-  return s;
+  return MakeShape(ShapeType::kRoom, 0.5 * (min_corner + max_corner),
+                   Eigen::Matrix3d::Identity(), 0.5 * (max_corner - min_corner));
 }
 
 Shape Shape::Quad(const Eigen::Vector3d& center,
                   const Eigen::Matrix3d& rotation,
                   const double half_width,
                   const double half_height) {
-  Shape s;
-  s.type = ShapeType::kQuad;
-  s.center = center;
-  s.rotation = rotation;
-  s.half_size = Eigen::Vector3d(half_width, half_height, 0.0);
-  return s;
+  return MakeShape(ShapeType::kQuad, center, rotation,
+                   Eigen::Vector3d(half_width, half_height, 0.0));
 }
 
 Shape Shape::Cylinder(const Eigen::Vector3d& center,
                       const Eigen::Matrix3d& rotation,
                       const double radius,
                       const double half_length) {
-  Shape s;
-  s.type = ShapeType::kCylinder;
-  s.center = center;
-  s.rotation = rotation;
-  s.half_size = Eigen::Vector3d(radius, radius, half_length);
-  return s;
+  return MakeShape(ShapeType::kCylinder, center, rotation,
+                   Eigen::Vector3d(radius, radius, half_length));
 }
 
 Shape Shape::Sphere(const Eigen::Vector3d& center, const double radius) {
-  Shape s;
-  s.type = ShapeType::kSphere;
-  s.center = center;
-  s.half_size = Eigen::Vector3d::Constant(radius);
-  return s;
+  return MakeShape(ShapeType::kSphere, center, Eigen::Matrix3d::Identity(),
+                   Eigen::Vector3d::Constant(radius));
 }
 
 int Shape::NumFaces() const {
@@ -359,23 +346,23 @@ bool IntersectShape(const Shape& shape,
       return false;
     }
   }
-  const Eigen::Vector3d o = shape.ToLocal(ray.origin);
-  const Eigen::Vector3d d = shape.rotation.transpose() * ray.direction;
+  const LocalRay local{shape.ToLocal(ray.origin), shape.rotation.transpose() * ray.direction,
+                       t_min, t_max};
   Eigen::Vector3d n_local;
   bool found = false;
   switch (shape.type) {
     case ShapeType::kBox:
     case ShapeType::kRoom:
-      found = IntersectBoxLocal(shape, o, d, t_min, t_max, hit, &n_local);
+      found = IntersectBoxLocal(shape, local, hit, &n_local);
       break;
     case ShapeType::kQuad:
-      found = IntersectQuadLocal(shape, o, d, t_min, t_max, hit, &n_local);
+      found = IntersectQuadLocal(shape, local, hit, &n_local);
       break;
     case ShapeType::kCylinder:
-      found = IntersectCylinderLocal(shape, o, d, t_min, t_max, hit, &n_local);
+      found = IntersectCylinderLocal(shape, local, hit, &n_local);
       break;
     case ShapeType::kSphere:
-      found = IntersectSphereLocal(shape, o, d, t_min, t_max, hit, &n_local);
+      found = IntersectSphereLocal(shape, local, hit, &n_local);
       break;
   }
   if (found) {

@@ -15,7 +15,6 @@ namespace colmap {
 namespace dvp_bench {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Posters stand off their wall by this much, so that the two surfaces never
 // meet in the depth test.
 constexpr double kPosterOffset = 0.004;
@@ -98,7 +97,7 @@ class RoomBuilder {
     const double poster_z = rng_.Uniform(1.3, 1.5);
     AddPoster("poster_0", back, poster_s, poster_z, 0.30, 0.24);
     const double ramp_s = box_s - side * rng_.Uniform(0.95, 1.1);
-    const double ramp_tilt = rng_.Uniform(45.0, 55.0) * kPi / 180.0;
+    const double ramp_tilt = rng_.Uniform(45.0, 55.0) * M_PI / 180.0;
     THROW_CHECK(TryAddRamp("ramp", back, ramp_s, 0.9, 0.45, ramp_tilt));
     // All tiny views look at the box, so each sees every textured object.
     scene_.interests.clear();
@@ -185,6 +184,21 @@ class RoomBuilder {
     SetLight(light);
   }
 
+  // A position along the wall, uniform between its ends less `margin`.
+  double AlongWall(const Wall& wall, const double margin) {
+    return rng_.Uniform(-0.5 * wall.length + margin, 0.5 * wall.length - margin);
+  }
+
+  // As AlongWall; false, and nothing drawn, where the wall is shorter than
+  // twice the margin.
+  bool DrawAlongWall(const Wall& wall, const double margin, double* s) {
+    if (wall.length < 2.0 * margin) {
+      return false;
+    }
+    *s = AlongWall(wall, margin);
+    return true;
+  }
+
   // A textured board on the floor, well in front of a plain wall: a large
   // depth jump whose background has no texture.
   void PlaceStandingBoard(const Wall& wall) {
@@ -193,11 +207,10 @@ class RoomBuilder {
       const double height = rng_.Uniform(1.0, 1.4);
       const double d = rng_.Uniform(0.6, 1.0);
       const double margin = 0.5 * width + 0.3;
-      if (wall.length < 2.0 * margin) {
+      double s;
+      if (!DrawAlongWall(wall, margin, &s)) {
         continue;
       }
-      const double s = rng_.Uniform(-0.5 * wall.length + margin,
-                                    0.5 * wall.length - margin);
       const Shape shape = Shape::Box(
           WallPoint(wall, s, d, 0.5 * height),
           WallFrame(wall, rng_.Uniform(-0.25, 0.25)),
@@ -455,11 +468,10 @@ class RoomBuilder {
       const double sy = rng_.Uniform(0.35, 0.6);
       const double sz = rng_.Uniform(0.45, 1.3);
       const double margin = 0.5 * sx + 0.2;
-      if (wall.length < 2.0 * margin) {
+      double s;
+      if (!DrawAlongWall(wall, margin, &s)) {
         continue;
       }
-      const double s = rng_.Uniform(-0.5 * wall.length + margin,
-                                    0.5 * wall.length - margin);
       const double gap = rng_.Uniform(0.03, 0.25);
       const double yaw = rng_.Uniform(-0.2, 0.2);
       const Shape shape = Shape::Box(
@@ -523,11 +535,9 @@ class RoomBuilder {
       if (wall.length < 2.0 * margin) {
         continue;
       }
-      const double s =
-          attempt < kMaxPlacementTries / 2
-              ? anchor.s + rng_.Uniform(-0.5, 0.5)
-              : rng_.Uniform(-0.5 * wall.length + margin,
-                             0.5 * wall.length - margin);
+      const double s = attempt < kMaxPlacementTries / 2
+                           ? anchor.s + rng_.Uniform(-0.5, 0.5)
+                           : AlongWall(wall, margin);
       bool free = std::abs(s) <= 0.5 * wall.length - margin &&
                   z + hh < scene_.room_max.z() - 0.1;
       for (const PosterSpan& span : poster_spans_) {
@@ -591,10 +601,9 @@ class RoomBuilder {
     for (int attempt = 0; attempt < kMaxPlacementTries; ++attempt) {
       const double length = rng_.Uniform(1.0, 1.2);
       const double width = rng_.Uniform(0.5, 0.7);
-      const double tilt = rng_.Uniform(35.0, 55.0) * kPi / 180.0;
+      const double tilt = rng_.Uniform(35.0, 55.0) * M_PI / 180.0;
       const double margin = 0.5 * width + 0.2;
-      const double s = rng_.Uniform(-0.5 * wall.length + margin,
-                                    0.5 * wall.length - margin);
+      const double s = AlongWall(wall, margin);
       if (TryAddRamp("ramp", wall, s, length, width, tilt)) {
         return;
       }
@@ -609,8 +618,7 @@ class RoomBuilder {
       const double height = 0.75;
       const double top_thickness = 0.04;
       const double margin = 0.5 * sx + 0.3;
-      const double s = rng_.Uniform(-0.5 * wall.length + margin,
-                                    0.5 * wall.length - margin);
+      const double s = AlongWall(wall, margin);
       // Far enough from the wall that the wall shows between the legs.
       const double gap = rng_.Uniform(0.25, 0.6);
       const Eigen::Matrix3d frame = WallFrame(wall, rng_.Uniform(-0.1, 0.1));

@@ -13,8 +13,6 @@ namespace colmap {
 namespace dvp_bench {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 struct Candidate {
   Eigen::Vector3d point;
   Eigen::Vector3ub color;
@@ -88,7 +86,7 @@ bool PointVisibleInView(const Scene& scene,
   const double distance = delta.norm();
   const Eigen::Vector3d direction = delta / distance;
   if (std::abs(direction.dot(normal)) <
-      std::cos(options.max_view_angle_deg * kPi / 180.0)) {
+      std::cos(options.max_view_angle_deg * M_PI / 180.0)) {
     return false;
   }
   SurfacePoint surface;
