@@ -48,3 +48,15 @@ add_test(NAME dvp_slurm
           "${CMAKE_BINARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/dvp_slurm")
 set_tests_properties(dvp_slurm PROPERTIES
   TIMEOUT 900 RUN_SERIAL TRUE SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+
+# Issue #29: no function of src/ longer than 60 lines, counted by
+# tools/function_lengths.py (whose own test runs beside it). Waived while it
+# is being rewritten: dvp_option_fields.h (VisitDvpPatchMatchOptionFields,
+# 90 lines); drop the --skip with that rewrite.
+add_test(NAME dvp_function_lengths
+  COMMAND "${Python3_EXECUTABLE}" tools/function_lengths.py --max 60
+          --skip src/colmap/exe/dvp_option_fields.h src
+  WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
+add_test(NAME function_lengths_tool
+  COMMAND "${Python3_EXECUTABLE}" -m unittest -v function_lengths_test
+  WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}/tools")

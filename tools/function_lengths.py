@@ -13,11 +13,12 @@ Braces inside comments, string and character literals (raw strings
 included) and preprocessor lines do not count. The scan is textual: it
 knows no macros, so a body that a macro opens or closes would be missed.
 
-    tools/function_lengths.py [--max N] [--all] [PATH ...]
+    tools/function_lengths.py [--max N] [--all] [--skip FILE ...] [PATH ...]
 
 prints one line per function longer than --max lines (60 by default; all
 functions with --all), longest first, as `LINES path:first-last name`, and
-exits with status 1 if it printed any over the limit. PATH defaults to src/.
+exits with status 1 if it printed any over the limit. PATH defaults to src/;
+--skip leaves a file out (a waiver, which says why where it is given).
 """
 
 import argparse
@@ -248,10 +249,15 @@ def main(argv):
                         help="longest allowed function, in lines")
     parser.add_argument("--all", action="store_true",
                         help="list every function, not only the long ones")
+    parser.add_argument("--skip", action="append", default=[], metavar="FILE",
+                        help="a file to leave out (repeatable)")
     parser.add_argument("paths", nargs="*", default=["src"])
     args = parser.parse_args(argv)
+    skipped = {os.path.normpath(path) for path in args.skip}
     rows = []
     for path in source_files(args.paths):
+        if os.path.normpath(path) in skipped:
+            continue
         with open(path, encoding="utf-8", errors="replace") as f:
             text = f.read()
         for first, last, name in functions(text):

@@ -82,18 +82,34 @@ class FunctionLengthsTest(unittest.TestCase):
 
     def test_exit_status_says_whether_a_function_is_too_long(self):
         with tempfile.TemporaryDirectory() as folder:
-            path = os.path.join(folder, "a.cc")
-            with open(path, "w") as f:
-                f.write("void F() {\n" + "  x();\n" * 3 + "}\n")
-            tool = os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                "function_lengths.py")
-            run = [sys.executable, tool, folder]
-            long = subprocess.run(run + ["--max", "4"], capture_output=True, text=True)
-            short = subprocess.run(run + ["--max", "5"], capture_output=True, text=True)
+            path = write_five_line_function(folder)
+            long = run_tool(folder, "--max", "4")
+            short = run_tool(folder, "--max", "5")
         self.assertEqual(long.returncode, 1)
         self.assertIn("5 %s:1-5 F" % path, long.stdout)
         self.assertEqual(short.returncode, 0)
         self.assertEqual(short.stdout, "")
+
+    def test_a_skipped_file_is_left_out(self):
+        with tempfile.TemporaryDirectory() as folder:
+            path = write_five_line_function(folder)
+            run = run_tool(folder, "--max", "4", "--skip", path)
+        self.assertEqual(run.returncode, 0)
+        self.assertEqual(run.stdout, "")
+
+
+def write_five_line_function(folder):
+    """folder/a.cc holding one function of five lines; its path."""
+    path = os.path.join(folder, "a.cc")
+    with open(path, "w") as f:
+        f.write("void F() {\n" + "  x();\n" * 3 + "}\n")
+    return path
+
+
+def run_tool(folder, *flags):
+    tool = os.path.join(os.path.dirname(os.path.abspath(__file__)), "function_lengths.py")
+    return subprocess.run([sys.executable, tool] + list(flags) + [folder],
+                          capture_output=True, text=True)
 
 
 if __name__ == "__main__":
