@@ -1,8 +1,8 @@
 // Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 #include "colmap/mvs/dvp/priors/prior_io.h"
 
-#include "colmap/mvs/dvp/priors/expect_throw_naming.h"
 #include "colmap/mvs/dvp/priors/test_scenes.h"
+#include "colmap/mvs/dvp/util/test_support.h"
 
 #include <filesystem>
 #include <fstream>
@@ -15,8 +15,6 @@ namespace dvp {
 namespace {
 
 namespace fs = std::filesystem;
-
-using testing::ExpectThrowNaming;
 
 void WriteRaw(const std::string& path, const std::string& bytes) {
   std::ofstream file(path, std::ios::binary);
@@ -36,48 +34,43 @@ TEST(PriorIo, LabelMapRoundTripsInTheColmapMatFormat) {
   EXPECT_FALSE(fs::exists(path + ".tmp"));
 
   // The exact bytes the kernel relies on: ASCII header, float32 LE rows.
-  std::ifstream file(path, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(file)),
-                          std::istreambuf_iterator<char>());
+  const std::string bytes = testing::FileBytes(path);
   std::string expected = "3&2&1&";
   for (const float v : {0.f, 1.f, -1.f, 7.f, 123456.f, 0.f}) expected += Le(v);
   EXPECT_EQ(bytes, expected);
 
-  const LabelMap read = ReadLabelMap(path);
-  EXPECT_EQ(read.width, 3);
-  EXPECT_EQ(read.height, 2);
-  EXPECT_EQ(read.data, labels.data);
-  EXPECT_EQ(read(0, 1), 7);
+  testing::ExpectSameGrid(ReadLabelMap(path), labels);
+  EXPECT_EQ(ReadLabelMap(path)(0, 1), 7);
 }
 
 TEST(PriorIo, ReadLabelMapRejectsBadFilesNamingThem) {
   const std::string dir = testing::NewTestDir("labels_bad");
   const std::string missing = dir + "/missing.labels.bin";
-  ExpectThrowNaming([&] { ReadLabelMap(missing); }, missing);
+  testing::ExpectThrowNaming([&] { ReadLabelMap(missing); }, missing);
 
   const std::string truncated = dir + "/truncated.labels.bin";
   WriteRaw(truncated, "2&2&1&" + Le(0) + Le(1) + Le(2));
-  ExpectThrowNaming([&] { ReadLabelMap(truncated); }, truncated);
+  testing::ExpectThrowNaming([&] { ReadLabelMap(truncated); }, truncated);
 
   const std::string padded = dir + "/padded.labels.bin";
   WriteRaw(padded, "1&1&1&" + Le(0) + Le(0));
-  ExpectThrowNaming([&] { ReadLabelMap(padded); }, padded);
+  testing::ExpectThrowNaming([&] { ReadLabelMap(padded); }, padded);
 
   const std::string three = dir + "/three.labels.bin";
   WriteRaw(three, "1&1&3&" + Le(0) + Le(0) + Le(0));
-  ExpectThrowNaming([&] { ReadLabelMap(three); }, three);
+  testing::ExpectThrowNaming([&] { ReadLabelMap(three); }, three);
 
   const std::string garbage = dir + "/garbage.labels.bin";
   WriteRaw(garbage, "PNG not a mat");
-  ExpectThrowNaming([&] { ReadLabelMap(garbage); }, garbage);
+  testing::ExpectThrowNaming([&] { ReadLabelMap(garbage); }, garbage);
 
   const std::string fractional = dir + "/fractional.labels.bin";
   WriteRaw(fractional, "2&1&1&" + Le(0) + Le(1.5f));
-  ExpectThrowNaming([&] { ReadLabelMap(fractional); }, fractional);
+  testing::ExpectThrowNaming([&] { ReadLabelMap(fractional); }, fractional);
 
   const std::string negative = dir + "/negative.labels.bin";
   WriteRaw(negative, "1&1&1&" + Le(-2));
-  ExpectThrowNaming([&] { ReadLabelMap(negative); }, negative);
+  testing::ExpectThrowNaming([&] { ReadLabelMap(negative); }, negative);
 }
 
 TEST(PriorIo, FloatMatIsReadableByColmapLayout) {
@@ -85,10 +78,7 @@ TEST(PriorIo, FloatMatIsReadableByColmapLayout) {
   Grid<float> depth(4, 3);
   for (size_t i = 0; i < depth.data.size(); ++i) depth.data[i] = 0.25f * i;
   WriteFloatMat(dir + "/d.bin", depth);
-  const Grid<float> read = ReadFloatMat(dir + "/d.bin");
-  EXPECT_EQ(read.width, 4);
-  EXPECT_EQ(read.height, 3);
-  EXPECT_EQ(read.data, depth.data);
+  testing::ExpectSameGrid(ReadFloatMat(dir + "/d.bin"), depth);
 }
 
 TEST(PriorIo, PngsRoundTrip) {
@@ -117,8 +107,7 @@ TEST(PriorIo, FailedWritesLeaveNothingBehind) {
   // A file where a folder should be: the write must fail, naming the path.
   WriteRaw(dir + "/blocker", "x");
   const std::string path = dir + "/blocker/view.png.labels.bin";
-  ExpectThrowNaming([&] { WriteLabelMap(path, LabelMap(2, 2, 0)); },
-                    "blocker");
+  testing::ExpectThrowNaming([&] { WriteLabelMap(path, LabelMap(2, 2, 0)); }, "blocker");
   EXPECT_FALSE(fs::exists(path + ".tmp"));
 }
 
