@@ -7,6 +7,7 @@
 # image reader.
 add_library(colmap_dvp_util STATIC
   grid.h
+  option_spec.h
   atomic_file.h atomic_file.cc
   mat_file.h mat_file.cc
   depth_values.h depth_values.cc
@@ -27,5 +28,6 @@ if(DVP_TESTS_ENABLED)
     SRCS atomic_file_test.cc mat_file_test.cc depth_values_test.cc image_name_test.cc
          interrupt_test.cc process_lock_test.cc sparse_model_test.cc
          compact_sparse_model_test.cc gray_image_test.cc shard_selection_test.cc
+         option_spec_test.cc
     LINK_LIBS colmap_dvp_util)
 endif()
