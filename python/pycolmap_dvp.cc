@@ -1,7 +1,7 @@
 // Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // pycolmap_dvp: both DVP commands and our map files from Python, in
-// pycolmap's style. The option classes take their fields from
-// colmap/exe/dvp_option_fields.h, the commands' own list.
+// pycolmap's style. The option classes take their attributes from the
+// option tables, as the commands take their options.
 #include <cstring>
 #include <string>
 #include <type_traits>
@@ -13,7 +13,6 @@
 #include <pybind11/stl.h>
 
 #include "colmap/exe/dvp_dense_stereo.h"
-#include "colmap/exe/dvp_option_fields.h"
 #include "colmap/mvs/dvp/priors/prior_io.h"
 #include "colmap/mvs/dvp/stereo/patch_match_controller.h"
 
@@ -26,18 +25,18 @@ namespace {
 
 template <typename Options, typename Visit>
 void BindFields(py::class_<Options>* cls, Visit visit_fields) {
-  visit_fields([&](const char* name, auto field, const char* help) {
+  visit_fields([&](const auto& spec, auto field) {
     using Field = std::decay_t<decltype(field(std::declval<Options&>()))>;
     cls->def_property(
-        name, [field](Options& options) -> Field { return field(options); },
-        [field](Options& options, const Field& value) { field(options) = value; }, help);
+        spec.name, [field](Options& options) -> Field { return field(options); },
+        [field](Options& options, const Field& value) { field(options) = value; }, spec.help);
   });
   cls->def("__repr__", [visit_fields](Options& options) {
     std::string text = py::str(py::type::of(py::cast(options)).attr("__name__"));
     text += "(";
     bool first = true;
-    visit_fields([&](const char* name, auto field, const char*) {
-      text += (first ? "" : ", ") + std::string(name) + "=" +
+    visit_fields([&](const auto& spec, auto field) {
+      text += (first ? "" : ", ") + std::string(spec.name) + "=" +
               std::string(py::repr(py::cast(field(options))));
       first = false;
     });
@@ -57,12 +56,12 @@ void BindOptions(py::module_& m) {
   py::class_<DvpPriorOptions> priors(m, "DvpPriorOptions",
                                      "Options of dvp_prior_extractor (--DvpPriors.*).");
   priors.def(py::init<>());
-  BindFields(&priors, [](auto&& visit) { colmap::VisitDvpPriorOptionFields(visit); });
+  BindFields(&priors, [](auto&& visit) { colmap::mvs::dvp::VisitDvpPriorOptions(visit); });
   py::class_<DvpPatchMatchOptions> patch_match(
       m, "DvpPatchMatchOptions", "Options of dvp_patch_match_stereo (--DvpPatchMatchStereo.*).");
   patch_match.def(py::init<>());
   BindFields(&patch_match,
-             [](auto&& visit) { colmap::VisitDvpPatchMatchOptionFields(visit); });
+             [](auto&& visit) { colmap::mvs::dvp::VisitDvpPatchMatchOptions(visit); });
 }
 
 void BindCommands(py::module_& m) {

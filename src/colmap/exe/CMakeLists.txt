@@ -1,7 +1,6 @@
 add_library(colmap_dvp_cli STATIC
   dvp_commands.h dvp_commands.cc
   dvp_dense_stereo.h dvp_dense_stereo.cc
-  dvp_option_fields.h
   dvp_options.h dvp_options.cc
   dvp_patch_match_command.h dvp_patch_match_command.cc
   dvp_prior_extractor_command.h dvp_prior_extractor_command.cc)

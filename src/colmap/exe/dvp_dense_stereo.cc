@@ -26,10 +26,12 @@ void ExtractDvpPriors(const mvs::dvp::DvpPriorOptions& options, const std::strin
 
 std::string RunDvpDenseStereo(const DvpDenseOptions& options, const std::string& workspace_path) {
   DvpDenseOptions run = options;
+  mvs::dvp::ApplySharedOptions(run.shared, &run.priors);
+  mvs::dvp::ApplySharedOptions(run.shared, &run.patch_match);
   if (!std::filesystem::is_directory(options.priors.MonoDepthDir(workspace_path))) {
     LOG(INFO) << "No monocular depth for " << workspace_path
               << ": the priors take their coarse depth from a photometric DVP pass.";
-    mvs::dvp::DvpPatchMatchOptions bootstrap = options.patch_match;
+    mvs::dvp::DvpPatchMatchOptions bootstrap = run.patch_match;
     bootstrap.geom_consistency = false;
     // There are no priors yet: what needs their depth waits for the second pass.
     bootstrap.kernel.planar_prior_weight = 0.0f;

@@ -16,7 +16,8 @@ void ExtractDvpPriors(const mvs::dvp::DvpPriorOptions& options, const std::strin
 // Priors, then DVP PatchMatch. Without monocular maps (<workspace>/mono_depth
 // or DvpPriors.mono_depth_path), the prior's coarse depth comes from a first,
 // photometric-only DVP pass without priors, which the second pass then
-// overwrites. Returns the input type stock fusion reads.
+// overwrites. The shared options (options.shared, --Dvp.<name>) apply to
+// both. Returns the input type stock fusion reads.
 std::string RunDvpDenseStereo(const DvpDenseOptions& options, const std::string& workspace_path);
 
 // automatic_reconstructor's --dense_stereo: "patch_match" keeps COLMAP's,

@@ -8,7 +8,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include "colmap/exe/dvp_option_fields.h"
 #include "colmap/mvs/dvp/util/atomic_file.h"
 
 namespace colmap {
@@ -28,22 +27,29 @@ const DvpQualityPreset kDvpQualityPresets[] = {
     {"extreme", -1, std::nullopt},
 };
 
+// One option per row of the section's tables, bound to *options. A shared
+// option's row takes its older, per-command spelling here.
 template <typename Options, typename Visit>
-void AddSection(OptionManager* manager, const char* section, Options* options, Visit visit_fields) {
+void AddSection(OptionManager* manager, const char* section, Options* options, Visit visit) {
   const std::string prefix = std::string(section) + ".";
-  visit_fields([&](const char* name, auto field, const char* help) {
-    manager->AddDefaultOption(prefix + name, &field(*options), help);
+  visit([&](const auto& spec, auto field) {
+    const std::string help =
+        spec.shared ? "older spelling of --" + std::string(kDvpSharedSection) + "." + spec.name +
+                          ", for this command alone"
+                    : std::string(spec.help);
+    manager->AddDefaultOption(prefix + spec.name, &field(*options), help);
   });
 }
 
-// "name=value" lines of one section, as boost's ini parser reads them.
+// "name=value" lines of one section, as boost's ini parser reads them; the
+// shared options go to their own section, once.
 template <typename Options, typename Visit>
-std::string SectionText(const char* section, const Options& options, Visit visit_fields) {
-  Options copy = options;
+std::string SectionText(const char* section, const Options& options, Visit visit,
+                        bool shared_section = false) {
   std::ostringstream text;
   text << std::boolalpha << "[" << section << "]\n";
-  visit_fields([&](const char* name, auto field, const char*) {
-    text << name << "=" << field(copy) << "\n";
+  visit([&](const auto& spec, auto field) {
+    if (spec.shared == shared_section) text << spec.name << "=" << field(options) << "\n";
   });
   return text.str();
 }
@@ -57,15 +63,24 @@ void SetIfDefault(T* field, const T& default_value, const T& preset) {
 
 void AddDvpPatchMatchOptions(OptionManager* manager, mvs::dvp::DvpPatchMatchOptions* options) {
   AddSection(manager, kDvpPatchMatchSection, options,
-             [](auto&& visit) { VisitDvpPatchMatchOptionFields(visit); });
+             [](auto&& visit) { mvs::dvp::VisitDvpPatchMatchOptions(visit); });
 }
 
 void AddDvpPriorOptions(OptionManager* manager, mvs::dvp::DvpPriorOptions* options) {
   AddSection(manager, kDvpPriorSection, options,
-             [](auto&& visit) { VisitDvpPriorOptionFields(visit); });
+             [](auto&& visit) { mvs::dvp::VisitDvpPriorOptions(visit); });
+}
+
+void AddDvpSharedOptions(OptionManager* manager, mvs::dvp::DvpSharedOptions* options) {
+  const std::string prefix = std::string(kDvpSharedSection) + ".";
+  mvs::dvp::VisitDvpSharedOptions([&](const auto& spec, auto field) {
+    manager->AddDefaultOption(prefix + spec.name, &field(*options),
+                              std::string("both commands: ") + spec.help);
+  });
 }
 
 void AddDvpDenseOptions(OptionManager* manager, DvpDenseOptions* options) {
+  AddDvpSharedOptions(manager, &options->shared);
   AddDvpPriorOptions(manager, &options->priors);
   AddDvpPatchMatchOptions(manager, &options->patch_match);
 }
@@ -137,10 +152,12 @@ void AddDvpSectionsToProjectFile(const std::string& project_path,
   }
   const std::string text =
       top + "workspace_path=" + workspace_path + "\n" + sections +
+      SectionText(kDvpSharedSection, options.shared,
+                  [](auto&& visit) { mvs::dvp::VisitDvpSharedOptions(visit); }, true) +
       SectionText(kDvpPriorSection, options.priors,
-                  [](auto&& visit) { VisitDvpPriorOptionFields(visit); }) +
+                  [](auto&& visit) { mvs::dvp::VisitDvpPriorOptions(visit); }) +
       SectionText(kDvpPatchMatchSection, options.patch_match,
-                  [](auto&& visit) { VisitDvpPatchMatchOptionFields(visit); });
+                  [](auto&& visit) { mvs::dvp::VisitDvpPatchMatchOptions(visit); });
   mvs::dvp::WriteFileAtomically(project_path, text);
 }
 

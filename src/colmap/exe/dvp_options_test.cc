@@ -2,6 +2,8 @@
 #include "colmap/exe/dvp_options.h"
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -9,7 +11,6 @@
 
 #include <gtest/gtest.h>
 
-#include "colmap/exe/dvp_option_fields.h"
 
 namespace colmap {
 namespace {
@@ -32,7 +33,7 @@ TEST(DvpOptions, CommandLineReachesNestedKernelFields) {
   std::vector<char*> argv = Argv(&args);
   manager.Parse(static_cast<int>(argv.size()), argv.data());
   EXPECT_EQ(dvp.patch_match.kernel.seed, 7u);
-  EXPECT_EQ(dvp.patch_match.kernel.patch_radius, 3);
+  EXPECT_EQ(dvp.patch_match.kernel.window_radius, 3);
   EXPECT_DOUBLE_EQ(dvp.priors.sigma, 0.25);
 }
 
@@ -40,8 +41,8 @@ template <typename Visit>
 std::set<std::string> FieldNames(Visit visit_fields, size_t* count) {
   std::set<std::string> names;
   *count = 0;
-  visit_fields([&](const char* name, auto, const char*) {
-    names.insert(name);
+  visit_fields([&](const auto& spec, auto) {
+    names.insert(spec.name);
     ++*count;
   });
   return names;
@@ -49,11 +50,41 @@ std::set<std::string> FieldNames(Visit visit_fields, size_t* count) {
 
 TEST(DvpOptions, EveryFieldHasOneName) {
   size_t count = 0;
-  EXPECT_EQ(FieldNames([](auto&& v) { VisitDvpPatchMatchOptionFields(v); }, &count).size(),
+  EXPECT_EQ(
+      FieldNames([](auto&& v) { mvs::dvp::VisitDvpPatchMatchOptions(v); }, &count).size(),
+      count);
+  EXPECT_GT(count, 60u);
+  EXPECT_EQ(FieldNames([](auto&& v) { mvs::dvp::VisitDvpPriorOptions(v); }, &count).size(),
             count);
-  EXPECT_GT(count, 40u);
-  EXPECT_EQ(FieldNames([](auto&& v) { VisitDvpPriorOptionFields(v); }, &count).size(), count);
   EXPECT_GT(count, 20u);
+}
+
+// One switch for both commands; each command's older spelling still sets
+// its own.
+TEST(DvpOptions, SharedOptionsReachBothCommands) {
+  DvpDenseOptions dvp;
+  OptionManager manager;
+  AddDvpDenseOptions(&manager, &dvp);
+  std::vector<std::string> args = {"colmap", "--Dvp.paper_configuration", "1"};
+  std::vector<char*> argv = Argv(&args);
+  manager.Parse(static_cast<int>(argv.size()), argv.data());
+  ASSERT_TRUE(dvp.shared.paper_configuration);
+  EXPECT_FALSE(dvp.priors.paper_configuration || dvp.patch_match.paper_configuration);
+  mvs::dvp::ApplySharedOptions(dvp.shared, &dvp.priors);
+  mvs::dvp::ApplySharedOptions(dvp.shared, &dvp.patch_match);
+  EXPECT_TRUE(dvp.priors.paper_configuration && dvp.patch_match.paper_configuration);
+  EXPECT_EQ(dvp.priors.CrossViewWeight(), 0.0);
+
+  mvs::dvp::DvpPatchMatchOptions alone;
+  mvs::dvp::DvpSharedOptions shared;
+  OptionManager old_spelling;
+  AddDvpPatchMatchOptions(&old_spelling, &alone);
+  AddDvpSharedOptions(&old_spelling, &shared);
+  args = {"colmap", "--DvpPatchMatchStereo.paper_configuration", "1"};
+  argv = Argv(&args);
+  old_spelling.Parse(static_cast<int>(argv.size()), argv.data());
+  mvs::dvp::ApplySharedOptions(shared, &alone);  // --Dvp.* left alone: keeps the command's
+  EXPECT_TRUE(alone.paper_configuration);
 }
 
 TEST(DvpOptions, QualityPresetKeepsWhatTheUserSet) {
@@ -88,6 +119,7 @@ std::string ReadProjectAs(const std::string& project, const std::string& section
   std::string workspace_path;
   OptionManager manager;
   manager.AddRequiredOption("workspace_path", &workspace_path);
+  AddDvpSharedOptions(&manager, &read->shared);
   if (section == kDvpPatchMatchSection) {
     AddDvpPatchMatchOptions(&manager, &read->patch_match);
   } else {
@@ -113,19 +145,41 @@ TEST(DvpOptions, ProjectFileRoundTrip) {
   written.patch_match.kernel.lambda = 0.125f;
   written.patch_match.gpu_index = "0,1";
   written.priors.erosion = false;
+  written.shared.paper_configuration = true;
   AddDvpSectionsToProjectFile(project, "/data/dense", written);
   for (const auto& entry : fs::directory_iterator(dir)) {
     EXPECT_NE(entry.path().extension(), ".tmp") << entry.path();
   }
 
+  // A shared option is written once, in its own section.
+  std::ifstream in(project);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("[Dvp]\npaper_configuration=true\n"), std::string::npos);
+  EXPECT_EQ(text.find("paper_configuration="), text.rfind("paper_configuration="));
+
   DvpDenseOptions read;
   EXPECT_EQ(ReadProjectAs(project, kDvpPatchMatchSection, &read), "/data/dense");
+  EXPECT_TRUE(read.shared.paper_configuration);
   EXPECT_EQ(read.patch_match.max_image_size, 1000);
   EXPECT_FLOAT_EQ(read.patch_match.kernel.lambda, 0.125f);
   EXPECT_EQ(read.patch_match.gpu_index, "0,1");
   EXPECT_TRUE(read.priors.erosion);  // not this command's section
   EXPECT_EQ(ReadProjectAs(project, kDvpPriorSection, &read), "/data/dense");
   EXPECT_FALSE(read.priors.erosion);
+}
+
+// Project files written before [Dvp] existed keep working: they carry
+// paper_configuration in each command's section.
+TEST(DvpOptions, OldProjectFilesStillRead) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "dvp_options_test_old_project";
+  fs::create_directories(dir);
+  const std::string project = (dir / "project.ini").string();
+  std::ofstream(project) << "workspace_path=/data/dense\n[DvpPriors]\npaper_configuration=true\n"
+                            "[DvpPatchMatchStereo]\npaper_configuration=false\n";
+  DvpDenseOptions read;
+  EXPECT_EQ(ReadProjectAs(project, kDvpPriorSection, &read), "/data/dense");
+  EXPECT_TRUE(read.priors.paper_configuration);
+  EXPECT_FALSE(read.shared.paper_configuration);
 }
 
 TEST(DvpOptions, FindsProjectPathInArgv) {

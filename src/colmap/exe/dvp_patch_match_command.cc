@@ -27,8 +27,11 @@ int RunDvpPatchMatchStereo(int argc, char** argv) {
   options.AddDefaultOption("config_path", &config_path,
                            "patch-match.cfg to use instead of <workspace>/stereo/patch-match.cfg");
   AddDvpPatchMatchOptions(&options, &o);
+  mvs::dvp::DvpSharedOptions shared;
+  AddDvpSharedOptions(&options, &shared);
   if (HasProjectPath(argc, argv)) AddProjectFileSections(&options, kDvpPatchMatchSection);
   options.Parse(argc, argv);
+  mvs::dvp::ApplySharedOptions(shared, &o);
   if (!CheckWorkspacePathGiven(workspace_path)) return EXIT_FAILURE;
   // Here, not in the library: Python's own SIGINT handling stays as it is.
   mvs::dvp::ExitQuietlyOnInterrupt("dvp_patch_match_stereo");

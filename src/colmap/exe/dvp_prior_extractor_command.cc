@@ -21,8 +21,11 @@ int RunDvpPriorExtractor(int argc, char** argv) {
   options.AddRequiredOption("workspace_path", &workspace_path,
                             "COLMAP dense workspace (images/, sparse/, stereo/)");
   AddDvpPriorOptions(&options, &prior);
+  mvs::dvp::DvpSharedOptions shared;
+  AddDvpSharedOptions(&options, &shared);
   if (HasProjectPath(argc, argv)) AddProjectFileSections(&options, kDvpPriorSection);
   options.Parse(argc, argv);
+  mvs::dvp::ApplySharedOptions(shared, &prior);
   if (!CheckWorkspacePathGiven(workspace_path)) return EXIT_FAILURE;
   // Here, not in the library: Python's own SIGINT handling stays as it is.
   mvs::dvp::ExitQuietlyOnInterrupt("dvp_prior_extractor");

@@ -3,7 +3,7 @@
 # COLMAP; the host side is in stereo/.
 # area_planes (the planar prior's fit) and prior_planes (the initial planes
 # from the coarse depth) are host-side math on host maps.
-set(_kernel_sources area_planes.h area_planes.cc prior_planes.h prior_planes.cc backend.h backend_cpu.cc
+set(_kernel_sources kernel_params.inc area_planes.h area_planes.cc prior_planes.h prior_planes.cc backend.h backend_cpu.cc
                     device_memory.h device_memory.cc)
 if(DVP_CUDA_ENABLED)
   list(APPEND _kernel_sources backend_cuda.cu)

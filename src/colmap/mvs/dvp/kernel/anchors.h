@@ -96,7 +96,7 @@ DVP_HD bool ClassifyReliable(const PassContext& ctx, int x, int y) {
   if (!(plane.depth > 0) || mask == 0) return false;
   const PatchSampling sampling = ReferenceSampling(ctx, x, y);
   RefPatch patch;
-  GatherRefPatch(sampling, x, y, p.patch_radius, p.patch_step, &patch, LabelAt(ctx, x, y));
+  GatherRefPatch(sampling, x, y, p.window_radius, p.window_step, &patch, LabelAt(ctx, x, y));
   if (!patch.valid) return false;
   const float u = static_cast<float>(x), v = static_cast<float>(y);
 

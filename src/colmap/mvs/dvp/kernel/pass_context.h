@@ -78,21 +78,21 @@ enum AnchorOutsideSource : int {
                                     // the update, decided by the current plane
 };
 
-// The refinement's normal perturbation at iteration 0, in the degrees of
-// the option normal_perturbation_deg (DvpPatchMatchOptions converts it).
-constexpr float kNormalPerturbationDeg = 15.0f;
-// The planar prior's normal tolerance, likewise (planar_prior_normal_sigma_deg).
-constexpr float kPlanarPriorNormalSigmaDeg = 15.0f;
 // The final filter's consistent-view minimum of the paper's code (APD-MVS),
-// kept by DvpPatchMatchOptions::paper_configuration.
+// kept by the paper configuration (stereo/run_settings.h).
 constexpr int kPaperFilterMinConsistentViews = 1;
 // The final filter's cost limit of the paper's configuration (this
 // project's value before the suite chose 1.5).
 constexpr float kPaperFilterMaxCost = 0.8f;
 
-// Every parameter of a pass and its default, the single home of both: the
-// command's --DvpPatchMatchStereo.<name> options bind to these fields
-// (names in brackets where the option's name differs).
+// An angle option's radians, as a float: COLMAP's DegToRad (double). The
+// defaults below and ResolveRunSettings both convert with it.
+constexpr float RadiansFromDegrees(double deg) {
+  return static_cast<float>(deg * 0.0174532925199432954743716805978692718032360839843750);
+}
+
+// The parameters of a pass. Their fields, defaults and options come from
+// one table, kernel_params.inc; only the per-pass fields are declared here.
 struct KernelParams {
   // Set per pass by the controller, not options.
   int pass_index = 0;  // distinct per pass, for the random streams
@@ -100,110 +100,28 @@ struct KernelParams {
   int color = 0;       // red-black checkerboard colour being updated
   bool geometric = false;
 
-  uint32_t seed = 0;
-  int num_iterations = 3;  // per pass
-
-  // Depth range; <= 0: from the sparse points, as COLMAP computes it (the
-  // controller fills in the range per problem).
-  float depth_min = -1.0f;
-  float depth_max = -1.0f;
-  // Widen that range to hold the prior's coarse depth (ours,
-  // stereo/depth_range.h says why); the controller applies it.
-  bool depth_range_from_prior = true;
-
-  // Matching cost: 1 - bilateral-weighted NCC on 11x11 patches; regular
-  // pixels sample every other row and column.
-  int patch_radius = 5;  // [window_radius]
-  int patch_step = 2;    // [window_step]
-  float sigma_color = 0.2f;
-  float sigma_spatial = 5.0f;
-
-  // Deformable PatchMatch.
-  bool use_anchors = true;
-  bool edge_aligned_anchors = true;  // S' = anchors inside p's homogeneous area
-  int centre_patch_step = 5;         // paper: centre B_p sampled every 5 px
-  int anchor_patch_step = 2;         // paper: anchor B_s sampled every 2 px
-  float lambda = 0.25f;
-  int min_anchors = 4;
-  // px at the current scale; <= 0: half the long side (the controller
-  // fills it in per scale).
-  int anchor_max_radius = -1;
-  // What an anchor patch costs in a view where the plane warps it out of
-  // the source image (the paper does not say): see AnchorOutsideSource.
-  int anchor_outside_source = 0;
-  int anchor_tries = 4;
-  // A sector with no reliable pixel of p's own area takes the nearest
-  // reliable pixel of any area (ours; the paper drops it). Off: with the
-  // planar prior on, the suite scored higher without it (benchmark/
-  // RESULTS.md), and it hands a plain background's pixels anchors on the
-  // foreground beside it (occlusion_edge_test.cc).
-  bool anchor_area_fallback = false;
-  // A pixel's own patch ignores samples of other homogeneous areas (ours:
-  // the depth-edge prior applied to the patch as well as to the anchors).
-  bool area_aware_patches = false;
-  // A pixel's own patch ignores samples that the prior's coarse depth puts
-  // off its surface: more than prior_patch_tolerance (relative inverse
-  // depth) from its coarse inverse depth extended by the gentler one-sided
-  // slope; and a pixel of no area takes only anchors on that surface (ours,
-  // kernel/prior_surface.h). Against foreground fattening where the labels
-  // cannot help: they leave the pixels along a depth edge without an area.
-  bool prior_depth_patches = false;
-  float prior_patch_tolerance = 0.1f;
-
-  // Planar prior (ours, after ACMP): an unreliable pixel's hypotheses pay
-  // planar_prior_weight * (1 - exp(-e^2 / 2)) for their distance e from the
-  // prior plane (relative depth over depth_sigma, normal angle over
-  // normal_sigma), the prior plane being the anchor plane (reliable pixels
-  // of p's area) or else the area's plane in the aligned monocular depth,
-  // which is also tried as a hypothesis. 0 turns it off; the default is
-  // the suite's choice (benchmark/RESULTS.md).
-  float planar_prior_weight = 0.2f;
-  float planar_prior_depth_sigma = 0.02f;
-  float planar_prior_normal_sigma = kPlanarPriorNormalSigmaDeg * (kPi / 180.0f);  // radians
-
-  // Reliability (APD-style cost-curve test).
-  int reliability_samples = 21;   // depth samples of the sweep
-  float reliability_range = 30;   // +- pixels along the epipolar line
-  float reliable_max_cost = 0.5f;
-  float reliable_margin = 0.1f;
-
-  // View selection (ACMMP-style).
-  float good_cost_base = 0.8f;
-  float bad_cost = 1.2f;
-
-  // Refinement.
-  float depth_perturbation = 0.02f;  // relative; epipolar intervals replace it
-  // Radians at iteration 0 [normal_perturbation_deg, in degrees].
-  float normal_perturbation = kNormalPerturbationDeg * (kPi / 180.0f);
-
-  // Cross-view prior: visibility restoration by round-trip reprojection
-  // (epsilon px) and per-view anchor sets S''_ij.
-  bool visibility_restoration = true;
-  bool visibility_aware_anchors = true;
-  float restoration_max_error = 2.0f;  // epsilon
-
-  // Geometry-driven propagation and refinement.
-  bool normal_aggregation_propagation = true;
-  bool normal_aggregation_refinement = true;
-  bool epipolar_depth_intervals = true;
-  float interval_alpha = 1.0f;
-  float interval_beta = 4.0f;
-  int interval_mu = 3;
-
-  // Geometric consistency: cost + geom_weight * min(error, geom_max_error).
-  float geom_weight = 0.2f;     // [geom_consistency_regularizer]
-  float geom_max_error = 3.0f;  // [geom_consistency_max_cost]
-
-  // Final filter.
-  // The cost includes the geometric term, and a textureless pixel's NCC is
-  // noise, so 0.8 dropped right depth that the consistency check keeps;
-  // 1.5 scored higher on all ten scenes of the CPU suite (benchmark/
-  // RESULTS.md, 17 December, second session).
-  float filter_max_cost = 1.5f;
-  float filter_max_reproj_error = 1.0f;  // [filter_geom_consistency_max_error]
-  float filter_max_rel_depth_diff = 0.01f;
-  int filter_min_consistent_views = kPaperFilterMinConsistentViews;   // [filter_min_num_consistent]
+#define DVP_OPTION(type, name, default_value, min, max, unit, help) type name = default_value;
+#define DVP_ANGLE(name, default_deg, min_deg, max_deg, help) \
+  float name = RadiansFromDegrees(default_deg);
+#define DVP_FIXED(type, name, value, help) type name = value;
+#include "colmap/mvs/dvp/kernel/kernel_params.inc"
 };
+
+// The per-pass fields above: not parameters, and in no fingerprint (the
+// schedule fixes them).
+constexpr int kNumPerPassParams = 4;
+
+// Calls visit(name, field) for each field of KernelParams but the per-pass
+// ones, in the table's order; field(params) is the field's reference.
+template <typename Visit>
+void VisitKernelParams(Visit&& visit) {
+#define DVP_KERNEL_FIELD(name) visit(#name, [](auto& params) -> auto& { return params.name; });
+#define DVP_OPTION(type, name, default_value, min, max, unit, help) DVP_KERNEL_FIELD(name)
+#define DVP_ANGLE(name, default_deg, min_deg, max_deg, help) DVP_KERNEL_FIELD(name)
+#define DVP_FIXED(type, name, value, help) DVP_KERNEL_FIELD(name)
+#include "colmap/mvs/dvp/kernel/kernel_params.inc"
+#undef DVP_KERNEL_FIELD
+}
 
 struct PassContext {
   ImageView ref;

@@ -52,17 +52,17 @@ DVP_HD void GatherPatchSet(const PassContext& ctx, int x, int y, const Plane& cu
   ps->deformable = IsDeformable(p, ctx.state.reliable[idx], num_anchors);
   if (!ps->deformable) {
     ps->num_anchors = 0;
-    GatherRefPatch(ps->sampling, x, y, p.patch_radius, p.patch_step, &ps->centre,
+    GatherRefPatch(ps->sampling, x, y, p.window_radius, p.window_step, &ps->centre,
                    LabelAt(ctx, x, y));
     return;
   }
-  GatherRefPatch(ps->sampling, x, y, p.patch_radius, p.centre_patch_step, &ps->centre,
+  GatherRefPatch(ps->sampling, x, y, p.window_radius, p.centre_patch_step, &ps->centre,
                  LabelAt(ctx, x, y));
   const int16_t* anchors = ctx.state.anchors + AnchorCoordinatesOffset(idx);
   ps->num_anchors = 0;
   for (int a = 0; a < num_anchors; ++a) {
     RefPatch& patch = ps->anchors[ps->num_anchors];
-    GatherRefPatch(ps->sampling, anchors[2 * a], anchors[2 * a + 1], p.patch_radius,
+    GatherRefPatch(ps->sampling, anchors[2 * a], anchors[2 * a + 1], p.window_radius,
                    p.anchor_patch_step, &patch);
     if (patch.valid) {
       ps->anchor_masks[ps->num_anchors] =
@@ -72,7 +72,7 @@ DVP_HD void GatherPatchSet(const PassContext& ctx, int x, int y, const Plane& cu
   }
   if (ps->num_anchors == 0) {
     ps->deformable = false;
-    GatherRefPatch(ps->sampling, x, y, p.patch_radius, p.patch_step, &ps->centre,
+    GatherRefPatch(ps->sampling, x, y, p.window_radius, p.window_step, &ps->centre,
                    LabelAt(ctx, x, y));
     return;
   }
@@ -118,7 +118,8 @@ DVP_HD float ViewCost(const PassContext& ctx, const PatchSet& ps, int j, const P
     const float err = ReprojectionError(ctx.K, view.K, view.src_from_ref, view.ref_from_src,
                                         view.depth, u, v, plane.depth, &src_depth,
                                         &projected_depth);
-    cost += p.geom_weight * ((err < 0 || err > p.geom_max_error) ? p.geom_max_error : err);
+    const float cap = p.geom_consistency_max_cost;
+    cost += p.geom_consistency_regularizer * ((err < 0 || err > cap) ? cap : err);
   }
   return cost;
 }
@@ -145,7 +146,8 @@ DVP_HD float WeightedCost(const PassContext& ctx, const PatchSet& ps, const Plan
 // lie in [0, 1], the geometric term adds), as a partial WeightedCost's
 // bound needs (ScoreBelow).
 DVP_HD bool ViewCostsNonNegative(const KernelParams& p) {
-  return p.lambda >= 0 && p.lambda <= 1 && p.geom_weight >= 0 && p.geom_max_error >= 0;
+  return p.lambda >= 0 && p.lambda <= 1 && p.geom_consistency_regularizer >= 0 &&
+         p.geom_consistency_max_cost >= 0;
 }
 
 // Whether a plane scores below `bound`: its WeightedCost plus `penalty`,
@@ -459,7 +461,7 @@ DVP_HD float FilteredDepth(const PassContext& ctx, int x, int y) {
   const KernelParams& p = ctx.params;
   const Plane plane = ctx.state.planes[idx];
   if (!(plane.depth > 0) || ctx.state.costs[idx] > p.filter_max_cost) return 0.0f;
-  if (!p.geometric || p.filter_min_consistent_views <= 0) return plane.depth;
+  if (!p.geometric || p.filter_min_num_consistent <= 0) return plane.depth;
   int consistent = 0, with_depth = 0;
   for (int j = 0; j < ctx.num_views; ++j) {
     const SourceView& view = ctx.views[j];
@@ -469,13 +471,13 @@ DVP_HD float FilteredDepth(const PassContext& ctx, int x, int y) {
     const float err = ReprojectionError(ctx.K, view.K, view.src_from_ref, view.ref_from_src,
                                         view.depth, static_cast<float>(x), static_cast<float>(y),
                                         plane.depth, &src_depth, &projected_depth);
-    if (err >= 0 && err <= p.filter_max_reproj_error &&
+    if (err >= 0 && err <= p.filter_geom_consistency_max_error &&
         fabsf(projected_depth - src_depth) <= p.filter_max_rel_depth_diff * src_depth) {
       ++consistent;
     }
   }
   if (with_depth == 0) return plane.depth;
-  return consistent >= p.filter_min_consistent_views ? plane.depth : 0.0f;
+  return consistent >= p.filter_min_num_consistent ? plane.depth : 0.0f;
 }
 
 }  // namespace dvp

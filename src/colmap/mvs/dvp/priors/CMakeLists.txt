@@ -1,7 +1,7 @@
 # The depth-edge aligned prior (CPU). Knows nothing of the kernel; the kernel
 # reads its files through prior_io.h.
 add_library(colmap_dvp_priors STATIC
-  prior_options.h prior_options.cc
+  prior_options.h prior_options.inc prior_options.cc
   mono_depth.h mono_depth.cc
   cross_view_alignment.h cross_view_alignment.cc
   edges.h edges.cc

@@ -3,12 +3,18 @@
 
 #include <filesystem>
 #include <stdexcept>
+#include <string>
 
 #include "colmap/util/logging.h"
 
 namespace colmap {
 namespace mvs {
 namespace dvp {
+namespace {
+
+const std::string kPrefix = std::string(kDvpPriorSection) + ".";
+
+}  // namespace
 
 bool DvpPriorOptions::Check() const {
   if (mono_depth_type != "inverse_depth" && mono_depth_type != "depth") {
@@ -24,26 +30,13 @@ bool DvpPriorOptions::Check() const {
                << coarse_depth_source << "'.";
     return false;
   }
-  CHECK_OPTION_GE(min_region_size, 3);
-  CHECK_OPTION_GE(sigma, -1.0);
-  CHECK_OPTION_LE(sigma, 1.0);
-  CHECK_OPTION_GT(gamma, 0.0);
-  CHECK_OPTION_GE(kappa, 0.0);
-  CHECK_OPTION_LE(kappa, 1.0);
-  CHECK_OPTION_GT(delta, 0.0);
-  CHECK_OPTION_GT(epsilon, 0.0);
-  CHECK_OPTION_GT(similarity_offset_scale, 0.0);
-  CHECK_OPTION_GE(edge_smoothing, 0.0);
-  CHECK_OPTION_GE(edge_min_threshold, 0.0);
-  CHECK_OPTION_GE(edge_noise_factor, 0.0);
-  CHECK_OPTION_GE(ransac_iterations, 1);
-  CHECK_OPTION_GE(min_alignment_points, 2);
-  CHECK_OPTION_GT(alignment_inlier_threshold, 0.0);
-  CHECK_OPTION_GE(cross_view_weight, 0.0);
-  CHECK_OPTION_GE(cross_view_neighbors, 1);
-  CHECK_OPTION_NE(num_threads, 0);
-  CHECK_OPTION_GE(num_threads, -1);
+  if (num_threads == 0) {
+    LOG(ERROR) << "--" << kPrefix << "num_threads must be -1 (all cores) or positive.";
+    return false;
+  }
   try {
+    VisitDvpPriorOptions(
+        [this](const auto& spec, auto field) { CheckOptionRange(kPrefix, spec, field(*this)); });
     Selection();
   } catch (const std::invalid_argument& error) {
     LOG(ERROR) << error.what();
@@ -53,7 +46,7 @@ bool DvpPriorOptions::Check() const {
 }
 
 ShardSelection DvpPriorOptions::Selection() const {
-  return ShardSelection::Parse(shard, image_names, "--DvpPriors.");
+  return ShardSelection::Parse(shard, image_names, "--" + kPrefix);
 }
 
 std::string DvpPriorOptions::MonoDepthDir(const std::string& workspace_path) const {

@@ -1,7 +1,8 @@
 # The host side of dvp_patch_match_stereo: options, the workspace's files,
 # the image pyramid and the controller that schedules the kernel's passes.
 add_library(colmap_dvp_stereo STATIC
-  patch_match_options.h patch_match_options.cc
+  patch_match_options.h patch_match_options.inc patch_match_options.cc
+  run_settings.h run_settings.cc
   depth_range.h depth_range.cc
   stereo_model.h stereo_model.cc
   problem_config.h problem_config.cc
@@ -25,7 +26,7 @@ if(DVP_TESTS_ENABLED)
     SRCS work_queue_test.cc bounded_cache_test.cc problem_order_test.cc depth_range_test.cc
     LINK_LIBS colmap_dvp_stereo)
   dvp_add_test(dvp_patch_match_options_test
-    SRCS patch_match_options_test.cc
+    SRCS patch_match_options_test.cc run_settings_test.cc pass_checkpoint_test.cc
     LINK_LIBS colmap_dvp_stereo)
   dvp_add_test(dvp_stereo_model_test
     SRCS stereo_model_test.cc

@@ -20,31 +20,11 @@ namespace fs = std::filesystem;
 constexpr int kStateChannels = 4;  // depth, n.x, n.y, n.z
 
 // Every field of KernelParams but the per-pass ones (pass_index, iteration,
-// color, geometric), which the schedule fixes.
+// color, geometric), which the schedule fixes: the table's rows, by name,
+// so that a new row is in the fingerprint too.
 void DescribeKernelParams(const KernelParams& k, std::ostream* out) {
-  // A new field must be added here too, or a resume could mix runs.
-  static_assert(sizeof(KernelParams) == 184, "describe the new KernelParams field below");
-#define DVP_FIELD(name) *out << #name << "=" << k.name << "\n"
-  DVP_FIELD(seed); DVP_FIELD(num_iterations); DVP_FIELD(depth_min); DVP_FIELD(depth_max);
-  DVP_FIELD(depth_range_from_prior);
-  DVP_FIELD(patch_radius); DVP_FIELD(patch_step); DVP_FIELD(sigma_color);
-  DVP_FIELD(sigma_spatial); DVP_FIELD(use_anchors); DVP_FIELD(edge_aligned_anchors);
-  DVP_FIELD(centre_patch_step); DVP_FIELD(anchor_patch_step); DVP_FIELD(lambda);
-  DVP_FIELD(min_anchors); DVP_FIELD(anchor_max_radius); DVP_FIELD(anchor_outside_source);
-  DVP_FIELD(anchor_tries); DVP_FIELD(anchor_area_fallback); DVP_FIELD(area_aware_patches);
-  DVP_FIELD(prior_depth_patches); DVP_FIELD(prior_patch_tolerance);
-  DVP_FIELD(planar_prior_weight); DVP_FIELD(planar_prior_depth_sigma);
-  DVP_FIELD(planar_prior_normal_sigma); DVP_FIELD(reliability_samples);
-  DVP_FIELD(reliability_range); DVP_FIELD(reliable_max_cost); DVP_FIELD(reliable_margin);
-  DVP_FIELD(good_cost_base); DVP_FIELD(bad_cost); DVP_FIELD(depth_perturbation);
-  DVP_FIELD(normal_perturbation); DVP_FIELD(visibility_restoration);
-  DVP_FIELD(visibility_aware_anchors); DVP_FIELD(restoration_max_error);
-  DVP_FIELD(normal_aggregation_propagation); DVP_FIELD(normal_aggregation_refinement);
-  DVP_FIELD(epipolar_depth_intervals); DVP_FIELD(interval_alpha); DVP_FIELD(interval_beta);
-  DVP_FIELD(interval_mu); DVP_FIELD(geom_weight); DVP_FIELD(geom_max_error);
-  DVP_FIELD(filter_max_cost); DVP_FIELD(filter_max_reproj_error);
-  DVP_FIELD(filter_max_rel_depth_diff); DVP_FIELD(filter_min_consistent_views);
-#undef DVP_FIELD
+  VisitKernelParams(
+      [&](const char* name, auto field) { *out << name << "=" << field(k) << "\n"; });
 }
 
 }  // namespace

@@ -124,7 +124,7 @@ DvpRunSummary DvpPatchMatchController::Run() {
   const auto start = std::chrono::steady_clock::now();
   options_.Check();
   ReadWorkspace();
-  DropPriorsIfMissing();  // before anything reads options_ (fingerprints, passes)
+  ResolveSettings();
   ReadProblems();
   // A run of one pass checks the final maps only where it needs them (sharded_pass.cc).
   if (options_.pass < 0 && !options_.list_passes) FindFinishedProblems();
@@ -263,16 +263,17 @@ void DvpPatchMatchController::ChooseNumScales() {
   summary_.num_scales = num_scales_;
 }
 
-// A workspace without priors runs as stock DVP would without its prior
-// maps: every part that reads them is off. The defaults read them, and a
-// drop-in run before dvp_prior_extractor must still work.
-void DvpPatchMatchController::DropPriorsIfMissing() {
-  if (!(options_.NeedsLabels() || options_.NeedsPriorDepth()) || workspace_->HasPriors()) return;
+// Once, before anything reads the settings (fingerprints, passes). A
+// workspace without priors runs as stock DVP would without its prior maps:
+// the defaults read them, and a drop-in run before dvp_prior_extractor
+// must still work.
+void DvpPatchMatchController::ResolveSettings() {
+  settings_ = ResolveRunSettings(options_, workspace_->HasPriors());
+  if (!settings_.runs_without_priors) return;
   LOG(WARNING) << "No priors in " << workspace_->PriorsDir()
                << ": running without the depth-edge aligned prior, the initialisation "
                   "from the coarse depth and the planar prior (run colmap "
                   "dvp_prior_extractor first to use them).";
-  options_ = options_.WithoutPriors();
 }
 
 void DvpPatchMatchController::BuildSchedule() {
@@ -299,11 +300,10 @@ std::string DvpPatchMatchController::Fingerprint() const {
     for (int src : p.src_image_idxs) line += " " + workspace_->ImageName(src);
     problems.push_back(line);
   }
-  const bool priors = (options_.NeedsLabels() || options_.NeedsPriorDepth()) &&
-                      workspace_->HasPriors();
-  return RunFingerprint(options_.ToKernelParams(), num_scales_, options_.geom_consistency,
+  const bool priors = settings_.reads_labels || settings_.reads_prior_depth;
+  return RunFingerprint(settings_.kernel, num_scales_, options_.geom_consistency,
                         options_.num_geom_passes, options_.max_image_size,
-                        options_.InitFromPriorDepth(), priors ? workspace_->PriorsDir() : "",
+                        settings_.init_from_prior_depth, priors ? workspace_->PriorsDir() : "",
                         problems);
 }
 
@@ -455,8 +455,8 @@ void DvpPatchMatchController::ReadViews() {
 ViewInfo DvpPatchMatchController::LoadViewPixels(int image_idx) const {
   ViewInfo v = ReadView(*workspace_, image_idx, num_scales_);
   if (problem_of_image_[image_idx] < 0) return v;
-  if (options_.NeedsLabels() && workspace_->HasPriors()) v.labels = workspace_->ReadLabels(image_idx);
-  if (options_.NeedsPriorDepth()) v.prior_depth = workspace_->ReadPriorDepth(image_idx);
+  if (settings_.reads_labels) v.labels = workspace_->ReadLabels(image_idx);
+  if (settings_.reads_prior_depth) v.prior_depth = workspace_->ReadPriorDepth(image_idx);
   return v;
 }
 
@@ -615,7 +615,7 @@ PassResult DvpPatchMatchController::RunOnDevice(size_t worker, size_t problem_id
 KernelParams DvpPatchMatchController::ProblemParams(const StereoProblem& problem,
                                                     const Pass& pass,
                                                     const ViewInfo& ref) const {
-  KernelParams params = options_.ToKernelParams();
+  KernelParams params = settings_.kernel;
   params.pass_index = pass.index;
   params.geometric = pass.geometric;
   DepthRange range = workspace_->GetModel().DepthRanges()[problem.ref_image_idx];
@@ -650,7 +650,7 @@ std::vector<Plane> DvpPatchMatchController::InitialPlanes(size_t problem_idx, co
     return UpsamplePlanes(PlanesBefore(problem_idx, pass), coarse.K, coarse.gray.width, coarse.gray.height, rs.K,
                           rs.gray.width, rs.gray.height);
   }
-  if (options_.InitFromPriorDepth() && !ref.prior_depth.Empty()) {
+  if (settings_.init_from_prior_depth && !ref.prior_depth.Empty()) {
     return PlanesFromPriorDepth(ResampleNearest(ref.prior_depth, rs.gray.width, rs.gray.height),
                                 rs.K);
   }

@@ -31,6 +31,7 @@
 #include "colmap/mvs/dvp/stereo/pass_checkpoint.h"
 #include "colmap/mvs/dvp/stereo/patch_match_options.h"
 #include "colmap/mvs/dvp/stereo/problem_config.h"
+#include "colmap/mvs/dvp/stereo/run_settings.h"
 #include "colmap/mvs/dvp/stereo/views.h"
 #include "colmap/mvs/dvp/stereo/workers.h"
 #include "colmap/mvs/dvp/stereo/workspace.h"
@@ -95,7 +96,7 @@ class DvpPatchMatchController {
   void ReadViews();
   ViewInfo LoadViewPixels(int image_idx) const;
   HostImage LoadSourceDepth(const DepthKey& key) const;
-  void DropPriorsIfMissing();
+  void ResolveSettings();
   void RunSchedule();
   void RunPass(const Pass& pass);
   bool ResumeProblem(size_t problem_idx, const Pass& pass);
@@ -124,7 +125,8 @@ class DvpPatchMatchController {
   void LogPass(size_t worker, size_t problem_idx, const Pass& pass, const KernelParams& params,
                const PassResult& result, double seconds);
 
-  DvpPatchMatchOptions options_;  // WithoutPriors() where the workspace has none
+  const DvpPatchMatchOptions options_;
+  RunSettings settings_;  // what the options mean for this workspace (ResolveSettings)
   const std::string workspace_path_;
   const std::string workspace_format_;
   const std::string config_path_;

@@ -7,7 +7,7 @@
 # image reader.
 add_library(colmap_dvp_util STATIC
   grid.h
-  option_spec.h
+  option_spec.h shared_options.h shared_options.inc
   atomic_file.h atomic_file.cc
   mat_file.h mat_file.cc
   depth_values.h depth_values.cc
