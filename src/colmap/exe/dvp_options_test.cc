@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "colmap/exe/dvp_option_docs.h"
 
 namespace colmap {
 namespace {
@@ -180,6 +181,52 @@ TEST(DvpOptions, OldProjectFilesStillRead) {
   EXPECT_EQ(ReadProjectAs(project, kDvpPriorSection, &read), "/data/dense");
   EXPECT_TRUE(read.priors.paper_configuration);
   EXPECT_FALSE(read.shared.paper_configuration);
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  EXPECT_TRUE(in.good()) << path;
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The README's table is the tables': a row added, renamed or given another
+// default must reach it.
+TEST(DvpOptions, ReadmeTableIsTheGeneratedOne) {
+  const std::string readme = ReadFile(DVP_README_PATH);
+  EXPECT_EQ(MarkedOptionsTable(readme), DvpPatchMatchOptionsTable())
+      << "The README's options table is out of date: run build/bin/dvp_options_table "
+         "--update README.md";
+}
+
+TEST(DvpOptions, ReadmeTableHasARowPerOptionWithItsDefault) {
+  const std::string table = DvpPatchMatchOptionsTable();
+  size_t rows = 0;
+  mvs::dvp::VisitDvpPatchMatchOptions([&](const auto& spec, auto) {
+    ++rows;
+    EXPECT_NE(table.find("| `" + std::string(spec.name) + "` |"), std::string::npos)
+        << spec.name;
+  });
+  EXPECT_NE(table.find("| `window_radius` | 5 | [1, 10] | px |"), std::string::npos);
+  EXPECT_NE(table.find("| `normal_perturbation_deg` | 15 | [0, 90] | deg |"), std::string::npos);
+  EXPECT_NE(table.find("| `cache_size` | 32 | > 0 | GB |"), std::string::npos);
+  EXPECT_NE(table.find("| `prior_path` | empty |"), std::string::npos);
+  EXPECT_EQ(table.find("anchor_tries"), std::string::npos);
+  size_t lines = 0;
+  for (char c : table) lines += c == '\n';
+  EXPECT_EQ(table.find("| option |"), table.find("|"));
+  EXPECT_GT(lines, rows + 2);
+}
+
+TEST(DvpOptions, ReplacesOnlyTheMarkedBlock) {
+  const std::string readme = std::string("intro\n") + kDvpOptionsBegin + "\nold\n" +
+                             kDvpOptionsEnd + "\noutro\n";
+  const std::string updated = ReplaceMarkedOptionsTable(readme, "\nnew\n");
+  EXPECT_EQ(updated, std::string("intro\n") + kDvpOptionsBegin + "\nnew\n" + kDvpOptionsEnd +
+                         "\noutro\n");
+  EXPECT_EQ(MarkedOptionsTable(updated), "\nnew\n");
+  EXPECT_THROW(MarkedOptionsTable("no markers"), std::invalid_argument);
+  EXPECT_THROW(ReplaceMarkedOptionsTable(std::string(kDvpOptionsEnd) + kDvpOptionsBegin, ""),
+               std::invalid_argument);
 }
 
 TEST(DvpOptions, FindsProjectPathInArgv) {
