@@ -43,6 +43,8 @@ REPO_ROOT = Path(__file__).resolve().parent.parent
 PRESET_DIR = Path(__file__).resolve().parent / "presets"
 KINDS = ("stock", "dvp", "openmvs")
 PRIOR_PREFIX = "--DvpPriors."
+# Options both DVP commands read (--Dvp.paper_configuration): to both.
+SHARED_PREFIX = "--Dvp."
 # A method's flags of stock stereo_fusion go to its fusion, not its kernel:
 # fusion settings are the user's to choose, for stock and DVP alike.
 FUSION_PREFIX = "--StereoFusion."
@@ -169,6 +171,13 @@ def parse_method_spec(spec, source="--method"):
                     "%s: %s is a DVP prior flag; stock COLMAP has no priors"
                     % (source, name_part))
             prior_flags.extend(group)
+        elif name_part.startswith(SHARED_PREFIX):
+            if kind == "stock":
+                raise BenchmarkError(
+                    "%s: %s is a DVP flag; stock COLMAP has no such option"
+                    % (source, name_part))
+            prior_flags.extend(group)
+            kernel_flags.extend(group)
         elif name_part.startswith(FUSION_PREFIX):
             fusion_flags.extend(group)
         else:

@@ -39,6 +39,15 @@ class MethodSpecTest(unittest.TestCase):
                          ["--DvpPatchMatchStereo.use_anchors", "0"])
         self.assertTrue(method.run_priors)
 
+    def test_shared_flags_go_to_both_commands(self):
+        method = rb.parse_method_spec(
+            "p=dvp --Dvp.paper_configuration 1 --DvpPatchMatchStereo.seed 1")
+        self.assertEqual(method.prior_flags, ["--Dvp.paper_configuration", "1"])
+        self.assertEqual(method.kernel_flags, ["--Dvp.paper_configuration", "1",
+                                               "--DvpPatchMatchStereo.seed", "1"])
+        with self.assertRaises(rb.BenchmarkError):
+            rb.parse_method_spec("s=stock --Dvp.paper_configuration 1")
+
     def test_fusion_flags_go_to_fusion(self):
         method = rb.parse_method_spec(
             "d=dvp --StereoFusion.min_num_pixels 2 --DvpPatchMatchStereo.seed 1")

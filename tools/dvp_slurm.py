@@ -31,8 +31,9 @@ import subprocess
 import sys
 from pathlib import Path
 
-PREFIXES = {"--DvpPatchMatchStereo.": "pm", "--DvpPriors.": "priors",
-            "--StereoFusion.": "fusion"}
+# --Dvp.* (paper_configuration) goes to both DVP commands.
+PREFIXES = {"--DvpPatchMatchStereo.": ("pm",), "--DvpPriors.": ("priors",),
+            "--Dvp.": ("pm", "priors"), "--StereoFusion.": ("fusion",)}
 
 
 def parse_args(argv):
@@ -45,7 +46,7 @@ def parse_args(argv):
                                 formatter_class=argparse.RawDescriptionHelpFormatter,
                                 epilog="Options after -- go to the commands by their section "
                                        "(--DvpPatchMatchStereo.*, --DvpPriors.*, "
-                                       "--StereoFusion.*).")
+                                       "--StereoFusion.*; --Dvp.* to both DVP commands).")
     p.add_argument("--workspace", required=True, type=Path,
                    help="the dense workspace, on a filesystem every node sees")
     p.add_argument("--colmap", default=shutil.which("colmap") or "colmap",
@@ -85,12 +86,13 @@ def split_options(passed, parser):
     i = 0
     while i < len(passed):
         name = passed[i].split("=", 1)[0]
-        section = next((s for prefix, s in PREFIXES.items() if name.startswith(prefix)), None)
-        if section is None:
+        sections = next((s for prefix, s in PREFIXES.items() if name.startswith(prefix)), None)
+        if sections is None:
             parser.error(f"{passed[i]}: options after -- must be --DvpPatchMatchStereo.*, "
-                         "--DvpPriors.* or --StereoFusion.*")
+                         "--DvpPriors.*, --Dvp.* or --StereoFusion.*")
         take = 1 if "=" in passed[i] or i + 1 >= len(passed) else 2
-        options[section] += passed[i:i + take]
+        for section in sections:
+            options[section] += passed[i:i + take]
         i += take
     return options
 
