@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iterator>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -189,11 +190,26 @@ std::string ReadFile(const std::string& path) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+// The first line where `a` and `b` differ, both sides, or "" when none.
+std::string FirstDifference(const std::string& a, const std::string& b) {
+  std::istringstream in_a(a), in_b(b);
+  std::string line_a, line_b;
+  for (int line = 1;; ++line) {
+    const bool more_a = static_cast<bool>(std::getline(in_a, line_a));
+    const bool more_b = static_cast<bool>(std::getline(in_b, line_b));
+    if (!more_a && !more_b) return "";
+    if (more_a != more_b || line_a != line_b) {
+      return "line " + std::to_string(line) + " of the block:\n  README:    " +
+             (more_a ? line_a : "(end)") + "\n  generated: " + (more_b ? line_b : "(end)");
+    }
+  }
+}
+
 // The README's table is the tables': a row added, renamed or given another
 // default must reach it.
 TEST(DvpOptions, ReadmeTableIsTheGeneratedOne) {
   const std::string readme = ReadFile(DVP_README_PATH);
-  EXPECT_EQ(MarkedOptionsTable(readme), DvpPatchMatchOptionsTable())
+  EXPECT_EQ(FirstDifference(MarkedOptionsTable(readme), DvpPatchMatchOptionsTable()), "")
       << "The README's options table is out of date: run build/bin/dvp_options_table "
          "--update README.md";
 }
