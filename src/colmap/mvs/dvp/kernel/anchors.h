@@ -101,7 +101,7 @@ DVP_HD bool PrepareReliabilitySweep(const PassContext& ctx, int x, int y, Reliab
   r->mask = ctx.state.view_masks[idx];
   if (!(r->plane.depth > 0) || r->mask == 0) return false;
   r->sampling = ReferenceSampling(ctx, x, y);
-  GatherRefPatch(r->sampling, x, y, p.patch_radius, p.patch_step, &r->patch, LabelAt(ctx, x, y));
+  GatherRefPatch(r->sampling, x, y, p.window_radius, p.window_step, &r->patch, LabelAt(ctx, x, y));
   if (!r->patch.valid) return false;
   r->u = static_cast<float>(x);
   r->v = static_cast<float>(y);
