@@ -164,28 +164,17 @@ DVP_HD bool ClassifyReliable(const PassContext& ctx, int x, int y) {
   return true;
 }
 
-// Least-squares plane through the anchors' current 3D points. A 3D plane is
-// linear in inverse depth over the image, 1/z = a u + b v + c, so the fit is
-// a 3x3 linear solve. Returns false for degenerate anchor layouts.
+// Least-squares plane through the anchors' current 3D points. Returns false
+// for degenerate anchor layouts.
 DVP_HD bool FitInverseDepthPlane(const Intrinsics& K, const float* us, const float* vs,
                                  const float* depths, int n, float u, float v, Plane* plane) {
   if (n < 3) return false;
-  // Normal equations, centred on the pixel for conditioning.
-  double S[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-  double r[3] = {0, 0, 0};
+  InverseDepthNormalEquations equations;
   for (int i = 0; i < n; ++i) {
     if (!(depths[i] > 0)) return false;
-    const double q[3] = {us[i] - u, vs[i] - v, 1.0};
-    const double w = 1.0 / depths[i];
-    for (int a = 0; a < 3; ++a) {
-      for (int b = 0; b < 3; ++b) S[a][b] += q[a] * q[b];
-      r[a] += q[a] * w;
-    }
+    equations.Add(us[i] - u, vs[i] - v, 1.0 / depths[i]);
   }
-  double sol[3];
-  if (!SolveCramer3(S, r, 1e-9, sol)) return false;
-  return InverseDepthPlaneAt(K, static_cast<float>(sol[0]), static_cast<float>(sol[1]),
-                             static_cast<float>(sol[2]), u, v, plane);
+  return equations.Solve(K, u, v, 1e-9, plane);
 }
 
 // Robust plane through the anchors: every triple of anchors proposes the

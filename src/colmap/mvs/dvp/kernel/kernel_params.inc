@@ -186,6 +186,12 @@ DVP_OPTION(float, filter_max_rel_depth_diff, 0.01f, 0.0f, 1.0f, "",
 DVP_OPTION(int, filter_min_num_consistent, kPaperFilterMinConsistentViews, 0, kMaxSourceViews, "",
            "the final filter keeps a pixel seen consistently in this many source views")
 
+// Output: the written normal maps (ours, kernel/fitted_normals.h says why).
+DVP_SWITCH(depth_fitted_normals, true,
+           "write each pixel's normal fitted to its depth map's neighbourhood on the same "
+           "surface instead of the PatchMatch plane's normal, so that `stereo_fusion`'s "
+           "normal check (`max_normal_error`) keeps the points whose depths agree")
+
 #undef DVP_OPTION
 #undef DVP_SWITCH
 #undef DVP_ANGLE

@@ -129,6 +129,32 @@ DVP_HD bool InverseDepthPlaneAt(const Intrinsics& K, float a, float b, float c, 
   return true;
 }
 
+// The least-squares inverse-depth plane 1/z = a du + b dv + c through
+// points at offsets (du, dv) from a pixel: a 3D plane is linear in inverse
+// depth over the image, so the fit is a 3x3 linear solve. Centred on the
+// pixel for conditioning.
+struct InverseDepthNormalEquations {
+  double S[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  double r[3] = {0, 0, 0};
+  int count = 0;
+
+  DVP_HD void Add(double du, double dv, double inverse_depth) {
+    const double q[3] = {du, dv, 1.0};
+    for (int a = 0; a < 3; ++a) {
+      for (int b = 0; b < 3; ++b) S[a][b] += q[a] * q[b];
+      r[a] += q[a] * inverse_depth;
+    }
+    ++count;
+  }
+  // The plane at pixel (u, v); false when degenerate, behind or grazing.
+  DVP_HD bool Solve(const Intrinsics& K, float u, float v, double min_det, Plane* plane) const {
+    double sol[3];
+    if (!SolveCramer3(S, r, min_det, sol)) return false;
+    return InverseDepthPlaneAt(K, static_cast<float>(sol[0]), static_cast<float>(sol[1]),
+                               static_cast<float>(sol[2]), u, v, plane);
+  }
+};
+
 DVP_HD float PlaneOffset(const Intrinsics& K, const Plane& plane, float u, float v) {
   const Vec3 X = plane.depth * PixelRay(K, u, v);
   return -Dot(plane.n, X);

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "colmap/mvs/dvp/kernel/area_planes.h"
+#include "colmap/mvs/dvp/kernel/fitted_normals.h"
 #include "colmap/mvs/dvp/kernel/prior_planes.h"
 #include "colmap/mvs/dvp/stereo/depth_range.h"
 #include "colmap/mvs/dvp/stereo/image_pyramid.h"
@@ -584,8 +585,10 @@ void DvpPatchMatchController::ProcessProblem(size_t worker, size_t problem_idx,
   pp.init_planes = &init;
   const PassResult result = RunOnDevice(worker, problem_idx, pass, pp);
   if (pass.write_maps) {
+    const std::vector<Vec3> normals = NormalsToWrite(result, rs.gray.width, rs.gray.height,
+                                                     pp.K, pp.params, options_.num_threads);
     workspace_->WriteMaps(problem.ref_image_idx, MapTypeOf(pass), rs.gray.width, rs.gray.height,
-                          result.filtered_depth, result.planes);
+                          result.filtered_depth, normals);
   }
   // After the maps: a saved state says that the problem finished the pass.
   checkpoints_->Save(ref.name, pass.index, rs.gray.width, rs.gray.height, result.planes);

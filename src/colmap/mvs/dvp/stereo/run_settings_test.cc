@@ -113,11 +113,12 @@ TEST(RunSettings, PaperConfigurationTurnsOurComponentsOff) {
   options.kernel.filter_min_num_consistent = 2;
   RunSettings s = ResolveRunSettings(options, true);
   EXPECT_TRUE(s.kernel.anchor_area_fallback && s.kernel.area_aware_patches &&
-              s.kernel.depth_range_from_prior);
+              s.kernel.depth_range_from_prior && s.kernel.depth_fitted_normals);
   options.paper_configuration = true;
   s = ResolveRunSettings(options, true);
   EXPECT_FALSE(s.kernel.anchor_area_fallback || s.kernel.area_aware_patches ||
-               s.kernel.depth_range_from_prior || s.kernel.prior_depth_patches);
+               s.kernel.depth_range_from_prior || s.kernel.prior_depth_patches ||
+               s.kernel.depth_fitted_normals);
   EXPECT_EQ(s.kernel.planar_prior_weight, 0.0f);
   EXPECT_EQ(s.kernel.filter_min_num_consistent, kPaperFilterMinConsistentViews);
   EXPECT_EQ(s.kernel.filter_max_cost, kPaperFilterMaxCost);

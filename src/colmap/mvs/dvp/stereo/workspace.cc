@@ -241,14 +241,14 @@ HostImage DvpWorkspace::ReadDepthMap(int image_idx, MapType type) const {
 
 void DvpWorkspace::WriteMaps(int image_idx, MapType type, int width, int height,
                              const std::vector<float>& depth,
-                             const std::vector<Plane>& planes) const {
+                             const std::vector<Vec3>& normals) const {
   const size_t n = static_cast<size_t>(width) * height;
   FloatMat depth_map{width, height, 1, std::vector<float>(n)};
   FloatMat normal_map{width, height, 3, std::vector<float>(3 * n)};
   for (size_t i = 0; i < n; ++i) {
     const float d = depth[i] > 0 ? depth[i] : 0.0f;
     depth_map.data[i] = d;
-    const Vec3 normal = d > 0 ? planes[i].n : MakeVec3(0, 0, 0);
+    const Vec3 normal = d > 0 ? normals[i] : MakeVec3(0, 0, 0);
     normal_map.data[i] = normal.x;
     normal_map.data[n + i] = normal.y;
     normal_map.data[2 * n + i] = normal.z;

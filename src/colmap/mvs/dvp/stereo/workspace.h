@@ -84,7 +84,7 @@ class DvpWorkspace {
   // normals of `planes` (0 where the depth is invalid), each atomically,
   // the normal map first. If either write fails, neither map is left.
   void WriteMaps(int image_idx, MapType type, int width, int height,
-                 const std::vector<float>& depth, const std::vector<Plane>& planes) const;
+                 const std::vector<float>& depth, const std::vector<Vec3>& normals) const;
 
  private:
   void ReadModel(const std::string& format, int max_image_size);
