@@ -50,12 +50,9 @@ set_tests_properties(dvp_slurm PROPERTIES
   TIMEOUT 900 RUN_SERIAL TRUE SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
 # Issue #29: no function of src/ longer than 60 lines, counted by
-# tools/function_lengths.py (whose own test runs beside it). Waived while it
-# is being rewritten: dvp_option_fields.h (VisitDvpPatchMatchOptionFields,
-# 90 lines); drop the --skip with that rewrite.
+# tools/function_lengths.py (whose own test runs beside it).
 add_test(NAME dvp_function_lengths
-  COMMAND "${Python3_EXECUTABLE}" tools/function_lengths.py --max 60
-          --skip src/colmap/exe/dvp_option_fields.h src
+  COMMAND "${Python3_EXECUTABLE}" tools/function_lengths.py --max 60 src
   WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
 add_test(NAME function_lengths_tool
   COMMAND "${Python3_EXECUTABLE}" -m unittest -v function_lengths_test

@@ -70,7 +70,8 @@ struct PixelState {
 // Policies for an anchor whose patch leaves a source image. The default is
 // APD's, which scored clearly higher on the full-size GPU benchmark;
 // skipping scored higher at 480 px, so the others stay selectable (numbers
-// in the README, "Where the paper is ambiguous" and the ablation tables).
+// in benchmark/RESULTS.md; the README names the choice, "Where the paper
+// is ambiguous").
 enum AnchorOutsideSource : int {
   kAnchorOutsideMaxCost = 0,        // it costs kMaxCost, as any patch outside (APD)
   kAnchorOutsideSkipPerPlane = 1,   // left out of the mean for that hypothesis
