@@ -53,6 +53,8 @@ DVP_HD Vec3 DepthFittedNormal(const ImageView& depth, const Intrinsics& K, int x
                               int step, const Plane& plane) {
   if (!(At(depth, x, y) > 0)) return plane.n;
   const float u = static_cast<float>(x), v = static_cast<float>(y);
+  // DepthOnPlane's terms: the plane's offset is the pixel's, the rays the samples'.
+  const float offset = PlaneOffset(K, plane, u, v);
   InverseDepthNormalEquations equations;
   for (int dy = -kFittedNormalRadius; dy <= kFittedNormalRadius; ++dy) {
     const int ny = y + dy * step;
@@ -61,9 +63,11 @@ DVP_HD Vec3 DepthFittedNormal(const ImageView& depth, const Intrinsics& K, int x
       const int nx = x + dx * step;
       if (nx < 0 || nx >= depth.width) continue;
       const float d = At(depth, nx, ny);
-      const float predicted = DepthOnPlane(K, plane, u, v, static_cast<float>(nx),
-                                           static_cast<float>(ny));
-      if (!(d > 0) || !(predicted > 0) ||
+      if (!(d > 0)) continue;
+      const float denom =
+          Dot(plane.n, PixelRay(K, static_cast<float>(nx), static_cast<float>(ny)));
+      const float predicted = fabsf(denom) < 1e-6f ? -1.0f : -offset / denom;
+      if (!(predicted > 0) ||
           fabsf(d - predicted) > kFittedNormalMaxRelativeDepth * predicted) {
         continue;
       }

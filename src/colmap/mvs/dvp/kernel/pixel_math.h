@@ -138,18 +138,28 @@ struct InverseDepthNormalEquations {
   double r[3] = {0, 0, 0};
   int count = 0;
 
+  // The upper triangle only, mirrored by Solve: S is symmetric, and each
+  // entry sums the same products in the same order as the full outer
+  // product would (q_a q_b = q_b q_a and q_a * 1 are exact).
   DVP_HD void Add(double du, double dv, double inverse_depth) {
-    const double q[3] = {du, dv, 1.0};
-    for (int a = 0; a < 3; ++a) {
-      for (int b = 0; b < 3; ++b) S[a][b] += q[a] * q[b];
-      r[a] += q[a] * inverse_depth;
-    }
+    S[0][0] += du * du;
+    S[0][1] += du * dv;
+    S[0][2] += du;
+    S[1][1] += dv * dv;
+    S[1][2] += dv;
+    S[2][2] += 1.0;
+    r[0] += du * inverse_depth;
+    r[1] += dv * inverse_depth;
+    r[2] += inverse_depth;
     ++count;
   }
   // The plane at pixel (u, v); false when degenerate, behind or grazing.
   DVP_HD bool Solve(const Intrinsics& K, float u, float v, double min_det, Plane* plane) const {
+    const double full[3][3] = {{S[0][0], S[0][1], S[0][2]},
+                               {S[0][1], S[1][1], S[1][2]},
+                               {S[0][2], S[1][2], S[2][2]}};
     double sol[3];
-    if (!SolveCramer3(S, r, min_det, sol)) return false;
+    if (!SolveCramer3(full, r, min_det, sol)) return false;
     return InverseDepthPlaneAt(K, static_cast<float>(sol[0]), static_cast<float>(sol[1]),
                                static_cast<float>(sol[2]), u, v, plane);
   }
