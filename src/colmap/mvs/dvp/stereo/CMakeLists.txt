@@ -14,6 +14,10 @@ add_library(colmap_dvp_stereo STATIC
   bounded_cache.h
   workers.h workers.cc
   pass_checkpoint.h pass_checkpoint.cc
+  # Host-side math on the prior's maps that only a pass's preparation reads:
+  # the planar prior's fit and the initial planes from the coarse depth.
+  area_planes.h area_planes.cc
+  prior_planes.h prior_planes.cc
   patch_match_controller.h patch_match_controller.cc sharded_pass.cc)
 target_include_directories(colmap_dvp_stereo PUBLIC "${PROJECT_SOURCE_DIR}/src")
 # The controller knows the priors only through their file format (prior_io).
@@ -27,6 +31,9 @@ if(DVP_TESTS_ENABLED)
     LINK_LIBS colmap_dvp_stereo)
   dvp_add_test(dvp_patch_match_options_test
     SRCS patch_match_options_test.cc run_settings_test.cc pass_checkpoint_test.cc
+    LINK_LIBS colmap_dvp_stereo)
+  dvp_add_test(dvp_stereo_planes_test
+    SRCS area_planes_test.cc prior_planes_test.cc
     LINK_LIBS colmap_dvp_stereo)
   dvp_add_test(dvp_stereo_model_test
     SRCS stereo_model_test.cc

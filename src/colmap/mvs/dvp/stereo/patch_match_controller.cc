@@ -10,11 +10,11 @@
 #include <stdexcept>
 #include <utility>
 
-#include "colmap/mvs/dvp/kernel/area_planes.h"
 #include "colmap/mvs/dvp/kernel/fitted_normals.h"
-#include "colmap/mvs/dvp/kernel/prior_planes.h"
+#include "colmap/mvs/dvp/stereo/area_planes.h"
 #include "colmap/mvs/dvp/stereo/depth_range.h"
 #include "colmap/mvs/dvp/stereo/image_pyramid.h"
+#include "colmap/mvs/dvp/stereo/prior_planes.h"
 #include "colmap/mvs/dvp/stereo/problem_order.h"
 #include "colmap/mvs/dvp/stereo/work_queue.h"
 #include "colmap/util/logging.h"

@@ -1,5 +1,5 @@
 // Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
-#include "colmap/mvs/dvp/kernel/area_planes.h"
+#include "colmap/mvs/dvp/stereo/area_planes.h"
 
 #include <cmath>
 #include <stdexcept>
