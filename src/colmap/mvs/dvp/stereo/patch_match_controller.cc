@@ -11,10 +11,7 @@
 #include <utility>
 
 #include "colmap/mvs/dvp/kernel/fitted_normals.h"
-#include "colmap/mvs/dvp/stereo/area_planes.h"
-#include "colmap/mvs/dvp/stereo/depth_range.h"
 #include "colmap/mvs/dvp/stereo/image_pyramid.h"
-#include "colmap/mvs/dvp/stereo/prior_planes.h"
 #include "colmap/mvs/dvp/stereo/problem_order.h"
 #include "colmap/mvs/dvp/stereo/work_queue.h"
 #include "colmap/util/logging.h"
@@ -28,8 +25,6 @@ namespace {
 
 // COLMAP's patch_match_stereo default.
 constexpr double kMinTriangulationAngleDeg = 1.0;
-// The most scales the automatic choice (num_scales -1) takes.
-constexpr int kMaxAutoScales = 8;
 // cache_size is shared by image pyramids with the prior's maps and, the
 // rest, source depths (a quarter of a pyramid's bytes per image and scale).
 constexpr double kViewCacheShare = 0.75;
@@ -64,12 +59,6 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// 1 / depth where the depth is positive, else 0.
-HostImage InverseDepth(HostImage depth) {
-  for (float& d : depth.data) d = d > 0 ? 1.0f / d : 0.0f;
-  return depth;
-}
-
 // What to do about a fault of the device, by its kind. Every fault ends the
 // run as a kill would: the pass states kept so far let a rerun resume.
 std::string DeviceFaultAdvice(DeviceFault fault, int width, int height, size_t num_sources) {
@@ -94,10 +83,6 @@ std::string DeviceFaultAdvice(DeviceFault fault, int width, int height, size_t n
 }
 
 }  // namespace
-
-MapType DvpPatchMatchController::MapTypeOf(const Pass& pass) {
-  return pass.geometric ? MapType::kGeometric : MapType::kPhotometric;
-}
 
 HostImage DvpPatchMatchController::DepthImage(const std::vector<Plane>& planes, int width,
                                               int height) {
@@ -131,7 +116,7 @@ DvpRunSummary DvpPatchMatchController::Run() {
   if (options_.pass < 0 && !options_.list_passes) FindFinishedProblems();
   FindInvolvedImages();
   ChooseNumScales();
-  BuildSchedule();
+  schedule_ = MakeSchedule(num_scales_, options_.geom_consistency, options_.num_geom_passes);
   if (options_.list_passes) return PrintSchedule();
   checkpoints_ = std::make_unique<PassCheckpoints>(workspace_->ResumeDir());
   if (options_.pass >= 0) return RunOnePass(start);
@@ -253,14 +238,7 @@ void DvpPatchMatchController::ChooseNumScales() {
     const Image& image = workspace_->GetModel().GetImage(idx);
     max_side = std::max<int>(max_side, std::max(image.GetWidth(), image.GetHeight()));
   }
-  num_scales_ = options_.num_scales;
-  if (num_scales_ < 0) {
-    num_scales_ = 1;
-    while ((max_side >> (num_scales_ - 1)) > options_.coarsest_max_size &&
-           num_scales_ < kMaxAutoScales) {
-      ++num_scales_;
-    }
-  }
+  num_scales_ = NumScalesFor(options_.num_scales, max_side, options_.coarsest_max_size);
   summary_.num_scales = num_scales_;
 }
 
@@ -275,23 +253,6 @@ void DvpPatchMatchController::ResolveSettings() {
                << ": running without the depth-edge aligned prior, the initialisation "
                   "from the coarse depth and the planar prior (run colmap "
                   "dvp_prior_extractor first to use them).";
-}
-
-void DvpPatchMatchController::BuildSchedule() {
-  schedule_.clear();
-  int index = 0;
-  for (int scale = num_scales_ - 1; scale >= 0; --scale) {
-    // The maps are written at the finest scale, by the last pass of each
-    // type: photometric maps by the photometric pass, geometric ones by
-    // the last geometric pass.
-    schedule_.push_back({index++, scale, /*geometric=*/false, "photometric", scale == 0});
-    if (!options_.geom_consistency) continue;
-    for (int g = 0; g < options_.num_geom_passes; ++g) {
-      const bool last = g + 1 == options_.num_geom_passes;
-      schedule_.push_back({index++, scale, /*geometric=*/true,
-                           last ? "geometric-final" : "geometric", scale == 0 && last});
-    }
-  }
 }
 
 std::string DvpPatchMatchController::Fingerprint() const {
@@ -442,13 +403,17 @@ void DvpPatchMatchController::ReadViews() {
   views_.assign(num_images, ViewInfo());
   for (int idx : involved_) views_[idx] = ReadViewGeometry(*workspace_, idx, num_scales_);
   const double bytes = options_.cache_size * 1024.0 * 1024.0 * 1024.0;
-  view_pixels_ = std::make_unique<BoundedCache<int, ViewInfo>>(
+  view_pixels_ = std::make_unique<ViewCache>(
       static_cast<size_t>(kViewCacheShare * bytes),
       [this](const int& idx) { return LoadViewPixels(idx); }, &ViewBytes);
-  source_depths_ = std::make_unique<BoundedCache<DepthKey, HostImage>>(
+  source_depths_ = std::make_unique<SourceDepthCache>(
       static_cast<size_t>((1.0 - kViewCacheShare) * bytes),
       [this](const DepthKey& key) { return LoadSourceDepth(key); },
       [](const HostImage& depth) { return depth.data.size() * sizeof(float); });
+  builder_ = std::make_unique<PassProblemBuilder>(
+      settings_, workspace_->GetModel().DepthRanges(), num_scales_, view_pixels_.get(),
+      source_depths_.get(),
+      [this](size_t problem_idx, const Pass& pass) { return PlanesBefore(problem_idx, pass); });
 }
 
 // An image's pyramid, and the prior's maps when it is a reference and the
@@ -539,59 +504,18 @@ void DvpPatchMatchController::ProcessProblem(size_t worker, size_t problem_idx,
                                              const Pass& pass) {
   const auto start = std::chrono::steady_clock::now();
   const StereoProblem& problem = problems_[problem_idx];
-  const std::shared_ptr<const ViewInfo> ref_pixels = view_pixels_->Get(problem.ref_image_idx);
-  const ViewInfo& ref = *ref_pixels;
-  const ImageScale& rs = ref.scales[pass.scale];
-  PassProblem pp;
-  pp.ref_image = &rs.gray;
-  pp.K = rs.K;
-  HostImage labels;
-  if (!ref.labels.Empty()) {
-    labels = ResampleNearest(ref.labels, rs.gray.width, rs.gray.height);
-    pp.labels = &labels;
-  }
-  // Held until the pass is done: the cache may evict them meanwhile.
-  std::vector<std::shared_ptr<const ViewInfo>> src_pixels;
-  std::vector<std::shared_ptr<const HostImage>> src_depths;
-  for (int src : problem.src_image_idxs) {
-    src_pixels.push_back(view_pixels_->Get(src));
-    src_depths.push_back(source_depths_->Get({pass.index, src}));
-    const ViewInfo& sv = *src_pixels.back();
-    PassSource ps;
-    ps.image = &sv.scales[pass.scale].gray;
-    ps.K = sv.scales[pass.scale].K;
-    ps.src_from_ref = SourceFromReference(sv, ref);
-    ps.ref_from_src = Inverse(ps.src_from_ref);
-    if (!src_depths.back()->Empty()) ps.depth = src_depths.back().get();
-    pp.sources.push_back(ps);
-  }
-  pp.params = ProblemParams(problem, pass, ref);
-  const bool wants_area_planes = pp.params.planar_prior_weight > 0 && !labels.Empty();
-  HostImage prior_depth;  // at this scale, for the components that read it
-  if ((wants_area_planes || pp.params.prior_depth_patches) && !ref.prior_depth.Empty()) {
-    prior_depth = ResampleNearest(ref.prior_depth, rs.gray.width, rs.gray.height);
-  }
-  std::vector<Plane> area_planes;
-  if (wants_area_planes && !prior_depth.Empty()) {
-    area_planes = AreaPriorPlanes(labels, prior_depth, rs.K, AreaPlaneOptions());
-    pp.area_planes = &area_planes;
-  }
-  HostImage prior_inverse_depth;
-  if (pp.params.prior_depth_patches && !prior_depth.Empty()) {
-    prior_inverse_depth = InverseDepth(std::move(prior_depth));
-    pp.prior_inverse_depth = &prior_inverse_depth;
-  }
-  const std::vector<Plane> init = InitialPlanes(problem_idx, pass, ref, &pp.random_init);
-  pp.init_planes = &init;
+  const std::unique_ptr<PreparedProblem> prepared = builder_->Build(problem_idx, problem, pass);
+  const PassProblem& pp = prepared->problem;
+  const HostImage& gray = *pp.ref_image;
   const PassResult result = RunOnDevice(worker, problem_idx, pass, pp);
   if (pass.write_maps) {
-    const std::vector<Vec3> normals = NormalsToWrite(result, rs.gray.width, rs.gray.height,
-                                                     pp.K, pp.params, options_.num_threads);
-    workspace_->WriteMaps(problem.ref_image_idx, MapTypeOf(pass), rs.gray.width, rs.gray.height,
+    const std::vector<Vec3> normals =
+        NormalsToWrite(result, gray.width, gray.height, pp.K, pp.params, options_.num_threads);
+    workspace_->WriteMaps(problem.ref_image_idx, MapTypeOf(pass), gray.width, gray.height,
                           result.filtered_depth, normals);
   }
   // After the maps: a saved state says that the problem finished the pass.
-  checkpoints_->Save(ref.name, pass.index, rs.gray.width, rs.gray.height, result.planes);
+  checkpoints_->Save(prepared->ref->name, pass.index, gray.width, gray.height, result.planes);
   LogPass(worker, problem_idx, pass, pp.params, result, SecondsSince(start));
 }
 
@@ -611,54 +535,6 @@ PassResult DvpPatchMatchController::RunOnDevice(size_t worker, size_t problem_id
         DeviceFaultAdvice(e.fault(), gray.width, gray.height, problem.src_image_idxs.size())
             .c_str()));
   }
-}
-
-// The options' parameters with this problem's depth range and this
-// scale's anchor radius.
-KernelParams DvpPatchMatchController::ProblemParams(const StereoProblem& problem,
-                                                    const Pass& pass,
-                                                    const ViewInfo& ref) const {
-  KernelParams params = settings_.kernel;
-  params.pass_index = pass.index;
-  params.geometric = pass.geometric;
-  DepthRange range = workspace_->GetModel().DepthRanges()[problem.ref_image_idx];
-  if (params.depth_range_from_prior && !ref.prior_depth.Empty()) {
-    range = UnionOfRanges(range, DepthMapRange(ref.prior_depth));
-  }
-  params.depth_min = params.depth_min > 0 ? params.depth_min : range.first;
-  params.depth_max = params.depth_max > 0 ? params.depth_max : range.second;
-  if (!(params.depth_min > 0 && params.depth_max > params.depth_min)) {
-    throw std::runtime_error("Image " + ref.name +
-                             " sees no sparse points, so its depth range is unknown; pass "
-                             "--DvpPatchMatchStereo.depth_min and depth_max.");
-  }
-  if (params.anchor_max_radius <= 0) {
-    const HostImage& gray = ref.scales[pass.scale].gray;
-    params.anchor_max_radius = std::max(gray.width, gray.height) / 2;
-  }
-  return params;
-}
-
-// A geometric pass starts from the photometric planes, a finer scale from
-// the coarser scale's, the coarsest from the prior's depth when asked to,
-// and otherwise from random planes (random_init, an empty vector).
-std::vector<Plane> DvpPatchMatchController::InitialPlanes(size_t problem_idx, const Pass& pass,
-                                                          const ViewInfo& ref,
-                                                          bool* random_init) const {
-  const ImageScale& rs = ref.scales[pass.scale];
-  *random_init = false;
-  if (pass.geometric) return PlanesBefore(problem_idx, pass);
-  if (pass.scale + 1 < num_scales_) {
-    const ImageScale& coarse = ref.scales[pass.scale + 1];
-    return UpsamplePlanes(PlanesBefore(problem_idx, pass), coarse.K, coarse.gray.width, coarse.gray.height, rs.K,
-                          rs.gray.width, rs.gray.height);
-  }
-  if (settings_.init_from_prior_depth && !ref.prior_depth.Empty()) {
-    return PlanesFromPriorDepth(ResampleNearest(ref.prior_depth, rs.gray.width, rs.gray.height),
-                                rs.K);
-  }
-  *random_init = true;
-  return {};
 }
 
 // One progress line per problem and pass. The deformable share shows how

@@ -29,9 +29,11 @@
 #include "colmap/mvs/dvp/kernel/backend.h"
 #include "colmap/mvs/dvp/stereo/bounded_cache.h"
 #include "colmap/mvs/dvp/stereo/pass_checkpoint.h"
+#include "colmap/mvs/dvp/stereo/pass_problem_builder.h"
 #include "colmap/mvs/dvp/stereo/patch_match_options.h"
 #include "colmap/mvs/dvp/stereo/problem_config.h"
 #include "colmap/mvs/dvp/stereo/run_settings.h"
+#include "colmap/mvs/dvp/stereo/schedule.h"
 #include "colmap/mvs/dvp/stereo/views.h"
 #include "colmap/mvs/dvp/stereo/workers.h"
 #include "colmap/mvs/dvp/stereo/workspace.h"
@@ -61,17 +63,10 @@ class DvpPatchMatchController {
   DvpRunSummary Run();
 
  private:
-  // One pass of the schedule over every unfinished problem.
-  struct Pass {
-    int index = 0;  // distinct per pass, for the random streams
-    int scale = 0;
-    bool geometric = false;
-    const char* name = "";
-    bool write_maps = false;  // at the finest scale, the last pass of its type
-  };
-  // Source depths are keyed by the pass that reads them and the image.
-  using DepthKey = std::pair<int, int>;
-  static MapType MapTypeOf(const Pass& pass);
+  // A pass of the schedule (schedule.h); what the source-depth cache is
+  // keyed by (pass_problem_builder.h).
+  using Pass = SchedulePass;
+  using DepthKey = SourceDepthKey;
   // The unfiltered depths of planes, as a source depth image.
   static HostImage DepthImage(const std::vector<Plane>& planes, int width, int height);
 
@@ -82,7 +77,6 @@ class DvpPatchMatchController {
   void CreateWorkers();
   void FindInvolvedImages();
   void ChooseNumScales();
-  void BuildSchedule();
   std::string Fingerprint() const;
   void PlanResume();
   void ForgetMapsOfOtherRun(const std::string& manifest);
@@ -104,12 +98,6 @@ class DvpPatchMatchController {
   void ProcessProblem(size_t worker, size_t problem_idx, const Pass& pass);
   PassResult RunOnDevice(size_t worker, size_t problem_idx, const Pass& pass,
                          const PassProblem& pp) const;
-  // The pass's parameters for this problem: its depth range (the sparse
-  // points', widened to the reference's coarse depth) and anchor radius.
-  KernelParams ProblemParams(const StereoProblem& problem, const Pass& pass,
-                             const ViewInfo& ref) const;
-  std::vector<Plane> InitialPlanes(size_t problem_idx, const Pass& pass, const ViewInfo& ref,
-                                   bool* random_init) const;
   // One pass, of one shard (sharded_pass.cc).
   DvpRunSummary PrintSchedule() const;
   DvpRunSummary RunOnePass(std::chrono::steady_clock::time_point start);
@@ -146,8 +134,9 @@ class DvpPatchMatchController {
   std::vector<int> problem_of_image_;  // image -> its problem, -1: none
   // Names, poses, sizes and intrinsics per scale; no pixels (view_pixels_).
   std::vector<ViewInfo> views_;
-  std::unique_ptr<BoundedCache<int, ViewInfo>> view_pixels_;
-  std::unique_ptr<BoundedCache<DepthKey, HostImage>> source_depths_;
+  std::unique_ptr<ViewCache> view_pixels_;
+  std::unique_ptr<SourceDepthCache> source_depths_;
+  std::unique_ptr<PassProblemBuilder> builder_;  // reads the caches (ReadViews)
   std::vector<std::unique_ptr<Backend>> backends_;
   int num_scales_ = 0;
   DvpRunSummary summary_;
