@@ -12,6 +12,7 @@ namespace mvs {
 namespace dvp {
 namespace {
 
+using testing::PlaneDepth;
 using testing::TestIntrinsics;
 
 constexpr int kW = 48, kH = 36;
@@ -19,11 +20,6 @@ constexpr int kW = 48, kH = 36;
 float AngleDeg(Vec3 a, Vec3 b) {
   const float c = Dot(Normalized(a), Normalized(b));
   return std::acos(std::fmin(1.0f, std::fmax(-1.0f, c))) * 180.0f / kPi;
-}
-
-// Depth of the plane n . X + c = 0 at pixel (x, y).
-float PlaneDepth(const Intrinsics& K, Vec3 n, float c, int x, int y) {
-  return -c / Dot(n, PixelRay(K, static_cast<float>(x), static_cast<float>(y)));
 }
 
 // A reproducible relative error in [-amplitude, amplitude] per pixel.

@@ -41,6 +41,11 @@ inline Intrinsics TestIntrinsics(int width, int height) {
   return Intrinsics{0.9f * width, 0.9f * width, 0.5f * width, 0.5f * height};
 }
 
+// Depth of the plane n . X + c = 0 along pixel (x, y)'s ray.
+inline float PlaneDepth(const Intrinsics& K, Vec3 n, float c, int x, int y) {
+  return -c / Dot(n, PixelRay(K, static_cast<float>(x), static_cast<float>(y)));
+}
+
 // Camera at reference-frame position `centre`, axes parallel to the
 // reference camera's.
 inline Rigid TranslatedCamera(Vec3 centre) {

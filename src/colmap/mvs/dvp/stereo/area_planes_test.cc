@@ -13,14 +13,10 @@ namespace mvs {
 namespace dvp {
 namespace {
 
+using testing::PlaneDepth;
 using testing::TestIntrinsics;
 
 constexpr int kW = 80, kH = 60;
-
-// Depth of the plane n . X + c = 0 along pixel (x, y)'s ray.
-float PlaneDepth(const Intrinsics& K, Vec3 n, float c, int x, int y) {
-  return -c / Dot(n, PixelRay(K, static_cast<float>(x), static_cast<float>(y)));
-}
 
 // Three areas: a tilted plane (left), a fronto-parallel one (right), and a
 // broken one (bottom rows: two depths) that is no plane.
