@@ -12,7 +12,7 @@ add_library(colmap_dvp_priors STATIC
   prior_extractor.h prior_extractor.cc)
 target_include_directories(colmap_dvp_priors PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(colmap_dvp_priors PUBLIC
-  colmap_dvp_util colmap_util colmap_math colmap_geometry colmap_sensor colmap_scene colmap_mvs)
+  colmap_dvp_workspace colmap_dvp_util colmap_util colmap_math colmap_geometry colmap_sensor colmap_scene colmap_mvs)
 
 if(DVP_TESTS_ENABLED)
   add_library(colmap_dvp_priors_testing STATIC test_scenes.h test_scenes.cc)

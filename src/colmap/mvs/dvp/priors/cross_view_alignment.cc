@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <unordered_map>
 
 #include <Eigen/Dense>
@@ -140,22 +141,26 @@ CrossViewFit RefitAcrossViews(const std::vector<CoarseView>& views,
   return fit;
 }
 
-std::vector<image_t> MostOverlappingImages(const Reconstruction& reconstruction,
-                                           const image_t image_id,
-                                           const int max_images) {
-  std::unordered_map<image_t, int> shared;
-  for (const Point2D& point2D : reconstruction.Image(image_id).Points2D()) {
-    if (!point2D.HasPoint3D()) continue;
-    for (const TrackElement& element : reconstruction.Point3D(point2D.point3D_id).track.Elements()) {
-      if (element.image_id != image_id) ++shared[element.image_id];
+std::vector<int> MostOverlappingViews(const CompactSparseModel& model, const int view,
+                                      const int max_views) {
+  std::unordered_map<int, int> shared;
+  for (const CompactSparseModel::Observation& observation :
+       model.view_observations.at(view).observations) {
+    for (size_t e = model.track_begin[observation.point];
+         e < model.track_begin[observation.point + 1]; ++e) {
+      const int other = model.track_views[e];
+      if (other != view) ++shared[other];
     }
   }
-  std::vector<std::pair<int, image_t>> ranked;
-  for (const auto& [other, count] : shared) ranked.emplace_back(-count, other);
+  // (-count, image id, view): the most first, then the smaller id.
+  std::vector<std::tuple<int, image_t, int>> ranked;
+  for (const auto& [other, count] : shared) {
+    ranked.emplace_back(-count, model.view_observations[other].image_id, other);
+  }
   std::sort(ranked.begin(), ranked.end());
-  std::vector<image_t> result;
-  for (size_t k = 0; k < ranked.size() && static_cast<int>(k) < max_images; ++k) {
-    result.push_back(ranked[k].second);
+  std::vector<int> result;
+  for (size_t k = 0; k < ranked.size() && static_cast<int>(k) < max_views; ++k) {
+    result.push_back(std::get<2>(ranked[k]));
   }
   return result;
 }

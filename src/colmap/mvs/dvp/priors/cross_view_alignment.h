@@ -20,8 +20,8 @@
 
 #include "colmap/mvs/dvp/priors/mono_depth.h"
 #include "colmap/mvs/dvp/priors/region_planes.h"
+#include "colmap/mvs/dvp/util/compact_sparse_model.h"
 #include "colmap/mvs/dvp/util/grid.h"
-#include "colmap/scene/reconstruction.h"
 
 namespace colmap {
 namespace mvs {
@@ -62,11 +62,10 @@ CrossViewFit RefitAcrossViews(const std::vector<CoarseView>& views,
                               double weight,
                               int min_samples = 100);
 
-// The (at most) max_images images that share the most SfM points with
-// image_id, most first (ties: the smaller id first).
-std::vector<image_t> MostOverlappingImages(const Reconstruction& reconstruction,
-                                           image_t image_id,
-                                           int max_images);
+// The (at most) max_views views that share the most SfM points with
+// `view`, most first (ties: the smaller image id first). `model` holds the
+// observations (SparseModelParts::kWithObservations).
+std::vector<int> MostOverlappingViews(const CompactSparseModel& model, int view, int max_views);
 
 }  // namespace dvp
 }  // namespace mvs

@@ -155,9 +155,21 @@ TEST(CrossViewAlignment, NeighboursAreTheImagesSharingTheMostPoints) {
     if (k == 5) track.AddElement(4, k);
     rec.AddPoint3D(Eigen::Vector3d(0, 0, 2 + k), track);
   }
-  EXPECT_EQ(MostOverlappingImages(rec, 1, 8), (std::vector<image_t>{3, 2, 4}));
-  EXPECT_EQ(MostOverlappingImages(rec, 1, 2), (std::vector<image_t>{3, 2}));
-  EXPECT_EQ(MostOverlappingImages(rec, 4, 8), (std::vector<image_t>{1, 2}));
+  const CompactSparseModel model =
+      CompactFromReconstruction(rec, SparseModelParts::kWithObservations);
+  // The image ids of the views most overlapping image `id`'s.
+  const auto most_overlapping = [&](image_t id, int max_images) {
+    int view = 0;
+    while (model.view_observations[view].image_id != id) ++view;
+    std::vector<image_t> ids;
+    for (const int other : MostOverlappingViews(model, view, max_images)) {
+      ids.push_back(model.view_observations[other].image_id);
+    }
+    return ids;
+  };
+  EXPECT_EQ(most_overlapping(1, 8), (std::vector<image_t>{3, 2, 4}));
+  EXPECT_EQ(most_overlapping(1, 2), (std::vector<image_t>{3, 2}));
+  EXPECT_EQ(most_overlapping(4, 8), (std::vector<image_t>{1, 2}));
 }
 
 }  // namespace

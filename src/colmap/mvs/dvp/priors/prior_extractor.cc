@@ -5,9 +5,9 @@
 #include "colmap/mvs/dvp/priors/prior_io.h"
 #include "colmap/mvs/dvp/util/atomic_file.h"
 #include "colmap/mvs/dvp/util/gray_image.h"
-#include "colmap/mvs/dvp/util/process_lock.h"
-#include "colmap/mvs/dvp/util/sparse_model.h"
-#include "colmap/scene/reconstruction.h"
+#include "colmap/mvs/dvp/util/compact_sparse_model.h"
+#include "colmap/mvs/dvp/workspace/image_selection.h"
+#include "colmap/mvs/dvp/workspace/opened_workspace.h"
 #include "colmap/util/logging.h"
 #include "colmap/util/threading.h"
 #include "colmap/util/timer.h"
@@ -18,10 +18,8 @@
 #include <filesystem>
 #include <iomanip>
 #include <limits>
-#include <memory>
 #include <mutex>
 #include <sstream>
-#include <stdexcept>
 #include <unordered_map>
 
 namespace colmap {
@@ -70,35 +68,35 @@ struct Workspace {
 };
 
 // An image's input without its gray levels: coarse depth, points, camera.
-ImagePriorInput LoadCoarseInput(const Workspace& workspace,
-                                const Reconstruction& reconstruction,
-                                const Image& image) {
+ImagePriorInput LoadCoarseInput(const Workspace& workspace, const CompactSparseModel& model,
+                                const int view) {
+  const CompactSparseModel::View& image = model.views[view];
+  const CompactSparseModel::ViewObservations& observed = model.view_observations[view];
   ImagePriorInput input;
-  input.name = image.Name();
-  const Camera& camera = reconstruction.Camera(image.CameraId());
-  input.intrinsics.fx = camera.FocalLengthX();
-  input.intrinsics.fy = camera.FocalLengthY();
-  input.intrinsics.cx = camera.PrincipalPointX();
-  input.intrinsics.cy = camera.PrincipalPointY();
+  input.name = image.name;
+  input.intrinsics.fx = observed.focal_x;
+  input.intrinsics.fy = observed.focal_y;
+  input.intrinsics.cx = observed.principal_x;
+  input.intrinsics.cy = observed.principal_y;
 
   std::string depth_path;
   Grid<float> map;
   MapKind kind = MapKind::kDepth;
   if (workspace.use_mono) {
-    depth_path = FindMonoDepthFile(workspace.mono_dir, image.Name());
+    depth_path = FindMonoDepthFile(workspace.mono_dir, image.name);
     THROW_CHECK(!depth_path.empty())
-        << "No monocular depth map for image " << image.Name() << " in "
-        << workspace.mono_dir << " (looked for " << image.Name()
+        << "No monocular depth map for image " << image.name << " in "
+        << workspace.mono_dir << " (looked for " << image.name
         << ".{npy,pfm,png,bin} and the same without the image extension). "
            "Run tools/depth_anything_v2.py on the workspace, or pass "
            "--DvpPriors.coarse_depth_source depth_maps.";
     map = ReadScalarMap(depth_path);
     kind = workspace.mono_kind;
   } else {
-    depth_path = FindDepthMapFile(workspace.depth_maps_dir, image.Name());
+    depth_path = FindDepthMapFile(workspace.depth_maps_dir, image.name);
     THROW_CHECK(!depth_path.empty())
-        << "No depth map for image " << image.Name() << " in "
-        << workspace.depth_maps_dir << " (looked for " << image.Name()
+        << "No depth map for image " << image.name << " in "
+        << workspace.depth_maps_dir << " (looked for " << image.name
         << ".geometric.bin and .photometric.bin). Run patch_match_stereo "
            "first, or provide monocular maps in "
         << workspace.mono_dir << ".";
@@ -107,32 +105,27 @@ ImagePriorInput LoadCoarseInput(const Workspace& workspace,
   }
   CheckNotNegated(map, kind, depth_path);
   const Grid<float> raw = ToInverseDepth(map, kind);
-  input.inverse_depth = ResampleToSize(raw, static_cast<int>(camera.width),
-                                       static_cast<int>(camera.height), depth_path);
+  input.inverse_depth = ResampleToSize(raw, static_cast<int>(image.width),
+                                       static_cast<int>(image.height), depth_path);
 
-  for (const Point2D& point2D : image.Points2D()) {
-    if (!point2D.HasPoint3D()) continue;
-    const Eigen::Vector3d in_camera =
-        image.CamFromWorld() * reconstruction.Point3D(point2D.point3D_id).xyz;
-    if (in_camera.z() > 0) {
-      input.points.push_back({point2D.xy.x(), point2D.xy.y(), in_camera.z()});
-    }
+  for (const CompactSparseModel::Observation& observation : observed.observations) {
+    const Eigen::Vector3d in_camera = observed.cam_from_world * model.point_xyz[observation.point];
+    if (in_camera.z() > 0) input.points.push_back({observation.x, observation.y, in_camera.z()});
   }
   return input;
 }
 
-ImagePriorInput LoadImageInput(const Workspace& workspace,
-                               const Reconstruction& reconstruction,
-                               const Image& image) {
-  const Camera& camera = reconstruction.Camera(image.CameraId());
-  const std::string image_path = (fs::path(workspace.images_dir) / image.Name()).string();
+ImagePriorInput LoadImageInput(const Workspace& workspace, const CompactSparseModel& model,
+                               const int view) {
+  const CompactSparseModel::View& image = model.views[view];
+  const std::string image_path = (fs::path(workspace.images_dir) / image.name).string();
   Grid<float> gray = ReadGrayLevels(image_path);
-  THROW_CHECK(gray.width == static_cast<int>(camera.width) &&
-              gray.height == static_cast<int>(camera.height))
+  THROW_CHECK(gray.width == static_cast<int>(image.width) &&
+              gray.height == static_cast<int>(image.height))
       << "Image " << image_path << " is " << gray.width << "x" << gray.height
-      << " but its camera in sparse/ is " << camera.width << "x" << camera.height
+      << " but its camera in sparse/ is " << image.width << "x" << image.height
       << ": the workspace is inconsistent; re-run image_undistorter.";
-  ImagePriorInput input = LoadCoarseInput(workspace, reconstruction, image);
+  ImagePriorInput input = LoadCoarseInput(workspace, model, view);
   input.gray = std::move(gray);
   return input;
 }
@@ -144,15 +137,16 @@ constexpr size_t kCrossViewPoints = 1000;
 
 // The coarse view of one image; unaligned (and so unused) if its inputs
 // cannot be read, which its own prior then reports.
-CoarseView LoadCoarseView(const Workspace& workspace, const Reconstruction& reconstruction,
-                          const Image& image, const DvpPriorOptions& options) {
+CoarseView LoadCoarseView(const Workspace& workspace, const CompactSparseModel& model,
+                          const int image, const DvpPriorOptions& options) {
   CoarseView view;
   try {
-    const ImagePriorInput input = LoadCoarseInput(workspace, reconstruction, image);
+    const ImagePriorInput input = LoadCoarseInput(workspace, model, image);
+    const Rigid3d& cam_from_world = model.view_observations[image].cam_from_world;
     view.samples = SampleCoarse(input.inverse_depth, kCrossViewSamples, &view.step);
     view.intrinsics = input.intrinsics;
-    view.rotation = image.CamFromWorld().rotation.toRotationMatrix();
-    view.translation = image.CamFromWorld().translation;
+    view.rotation = cam_from_world.rotation.toRotationMatrix();
+    view.translation = cam_from_world.translation;
     view.alignment = AlignToPoints(input.inverse_depth, input.points, options.min_alignment_points,
                                    options.alignment_inlier_threshold);
     // Every k-th point: the refit fits two numbers, and a few thousand
@@ -165,43 +159,41 @@ CoarseView LoadCoarseView(const Workspace& workspace, const Reconstruction& reco
   return view;
 }
 
-// The cross-view refit of each image of `image_ids`, from the coarse maps of
-// those images and of the images they overlap most.
-std::unordered_map<image_t, CrossViewFit> CrossViewFits(
-    const Workspace& workspace, const Reconstruction& reconstruction,
-    const std::vector<image_t>& image_ids, const DvpPriorOptions& options) {
+// The cross-view refit of each view of `image_ids`, from the coarse maps of
+// those views and of the views they overlap most.
+std::unordered_map<int, CrossViewFit> CrossViewFits(const Workspace& workspace,
+                                                    const CompactSparseModel& model,
+                                                    const std::vector<int>& image_ids,
+                                                    const DvpPriorOptions& options) {
   Timer timer;
   timer.Start();
-  std::unordered_map<image_t, std::vector<image_t>> neighbors;
-  std::unordered_map<image_t, int> index;
-  std::vector<image_t> involved;
-  const auto involve = [&](image_t id) {
+  std::unordered_map<int, std::vector<int>> neighbors;
+  std::unordered_map<int, int> index;
+  std::vector<int> involved;
+  const auto involve = [&](int id) {
     if (index.emplace(id, static_cast<int>(involved.size())).second) involved.push_back(id);
   };
-  for (const image_t id : image_ids) {
+  for (const int id : image_ids) {
     involve(id);
-    neighbors[id] = MostOverlappingImages(reconstruction, id, options.cross_view_neighbors);
-    for (const image_t other : neighbors[id]) involve(other);
+    neighbors[id] = MostOverlappingViews(model, id, options.cross_view_neighbors);
+    for (const int other : neighbors[id]) involve(other);
   }
   std::vector<CoarseView> views(involved.size());
   ThreadPool pool(GetEffectiveNumThreads(options.num_threads));
   for (size_t k = 0; k < involved.size(); ++k) {
-    pool.AddTask([&, k]() {
-      views[k] = LoadCoarseView(workspace, reconstruction, reconstruction.Image(involved[k]),
-                                options);
-    });
+    pool.AddTask([&, k]() { views[k] = LoadCoarseView(workspace, model, involved[k], options); });
   }
   pool.Wait();
   std::vector<CrossViewFit> refits(image_ids.size());
   for (size_t k = 0; k < image_ids.size(); ++k) {
     pool.AddTask([&, k]() {
       std::vector<int> others;
-      for (const image_t other : neighbors.at(image_ids[k])) others.push_back(index.at(other));
+      for (const int other : neighbors.at(image_ids[k])) others.push_back(index.at(other));
       refits[k] = RefitAcrossViews(views, index.at(image_ids[k]), others, options.CrossViewWeight());
     });
   }
   pool.Wait();
-  std::unordered_map<image_t, CrossViewFit> fits;
+  std::unordered_map<int, CrossViewFit> fits;
   for (size_t k = 0; k < image_ids.size(); ++k) fits[image_ids[k]] = refits[k];
   LOG(INFO) << "Cross-view alignment: " << image_ids.size() << " images refit against "
             << involved.size() << " coarse maps in " << std::fixed << std::setprecision(1)
@@ -325,18 +317,14 @@ DvpPriorExtractor::DvpPriorExtractor(const DvpPriorOptions& options,
 
 namespace {
 
-// The workspace's folders, checked; logs where the coarse depth comes from.
-Workspace OpenWorkspace(const DvpPriorOptions& options, const std::string& workspace_path) {
-  const fs::path root(workspace_path);
-  THROW_CHECK(fs::is_directory(root / "sparse") && fs::is_directory(root / "images"))
-      << workspace_path
-      << " is not a COLMAP dense workspace: it needs images/ and sparse/ "
-         "(run image_undistorter to make one).";
+// The folders of the coarse depth, checked (the extractor's own checks of
+// an opened workspace); logs where the coarse depth comes from.
+Workspace ResolveInputs(const DvpPriorOptions& options, const WorkspacePaths& paths) {
   Workspace workspace;
-  workspace.images_dir = (root / "images").string();
-  workspace.mono_dir = options.MonoDepthDir(workspace_path);
-  workspace.depth_maps_dir = (root / "stereo" / "depth_maps").string();
-  workspace.priors_dir = PriorsDirectory(workspace_path);
+  workspace.images_dir = paths.ImagesDir();
+  workspace.mono_dir = options.MonoDepthDir(paths.Root());
+  workspace.depth_maps_dir = paths.DepthMapsDir();
+  workspace.priors_dir = paths.PriorsDir();
   workspace.mono_kind = options.mono_depth_type == "depth"
                             ? MapKind::kDepth
                             : MapKind::kInverseDepth;
@@ -371,19 +359,6 @@ Workspace OpenWorkspace(const DvpPriorOptions& options, const std::string& works
   return workspace;
 }
 
-// Image ids sorted by name, so that the progress lines come in a stable
-// order.
-std::vector<image_t> ImagesByName(const Reconstruction& reconstruction) {
-  std::vector<image_t> image_ids;
-  for (const auto& [image_id, image] : reconstruction.Images()) {
-    image_ids.push_back(image_id);
-  }
-  std::sort(image_ids.begin(), image_ids.end(), [&](image_t a, image_t b) {
-    return reconstruction.Image(a).Name() < reconstruction.Image(b).Name();
-  });
-  return image_ids;
-}
-
 // The progress line's account of one image's prior.
 std::string DescribePrior(const ImagePriorInput& input, const ImagePrior& prior) {
   const HomogeneousAreas& areas = prior.areas;
@@ -413,101 +388,60 @@ std::string DescribePrior(const ImagePriorInput& input, const ImagePrior& prior)
   return line.str();
 }
 
-// The images of `selection`, by name; a listed name the model lacks is an error.
-std::vector<image_t> SelectImages(const Reconstruction& reconstruction,
-                                  const ShardSelection& selection) {
-  const std::vector<image_t> all = ImagesByName(reconstruction);
-  std::vector<std::string> names;
-  std::vector<image_t> selected;
-  for (size_t k = 0; k < all.size(); ++k) {
-    names.push_back(reconstruction.Image(all[k]).Name());
-    if (selection.Selects(k, names.back())) selected.push_back(all[k]);
-  }
-  const std::vector<std::string> unknown = selection.UnknownNames(names);
-  if (!unknown.empty()) {
-    throw std::invalid_argument("--DvpPriors.image_names: the sparse model has no image " +
-                                unknown.front() + ".");
-  }
-  return selected;
-}
-
 // Per image of `image_ids`, why its prior must be computed: empty when its
 // outputs exist and read back (resume skips it), "overwrite" with overwrite.
 // The checks read the outputs back, so they run on the pool, once.
 std::vector<std::string> ReasonsToCompute(const Workspace& workspace,
-                                          const Reconstruction& reconstruction,
-                                          const std::vector<image_t>& image_ids,
+                                          const CompactSparseModel& model,
+                                          const std::vector<int>& image_ids,
                                           const DvpPriorOptions& options) {
   std::vector<std::string> reasons(image_ids.size(), "overwrite");
   if (options.overwrite) return reasons;
   ThreadPool pool(GetEffectiveNumThreads(options.num_threads));
   for (size_t k = 0; k < image_ids.size(); ++k) {
     pool.AddTask([&, k]() {
-      const Image& image = reconstruction.Image(image_ids[k]);
-      const Camera& camera = reconstruction.Camera(image.CameraId());
-      reasons[k] = CheckPriorOutputs(workspace.priors_dir, image.Name(),
-                                     static_cast<int>(camera.width),
-                                     static_cast<int>(camera.height));
+      const CompactSparseModel::View& image = model.views[image_ids[k]];
+      reasons[k] = CheckPriorOutputs(workspace.priors_dir, image.name,
+                                     static_cast<int>(image.width),
+                                     static_cast<int>(image.height));
     });
   }
   pool.Wait();
   return reasons;
 }
 
-// The locks a run holds: the workspace's, and a shard's own. A shard
-// shares the workspace's lock with the other shards; it leaves the
-// temporaries alone, since their writers may run on other hosts.
-class RunLocks {
- public:
-  RunLocks(const std::string& workspace_path, const ShardSelection& selection)
-      : prefix_((fs::path(workspace_path) / "stereo" / ".dvp_prior_extractor").string()),
-        workspace_(prefix_ + ".lock", "dvp_prior_extractor",
-                   selection.All() ? LockMode::kExclusive : LockMode::kShared) {
-    if (!selection.All()) {
-      shard_ = std::make_unique<ProcessLock>(selection.LockFileName(prefix_),
-                                             "dvp_prior_extractor of " + selection.Describe());
-    }
-  }
-
- private:
-  const std::string prefix_;
-  const ProcessLock workspace_;
-  std::unique_ptr<ProcessLock> shard_;
-};
-
 // The cross-view refits of the images still to compute (a finished run
 // resumed reads no map); their neighbours' maps are read whether finished
 // or not. None without monocular maps or with the refit off.
-std::unordered_map<image_t, CrossViewFit> PendingCrossViewFits(
-    const Workspace& workspace, const Reconstruction& reconstruction,
-    const std::vector<image_t>& image_ids, const std::vector<std::string>& reasons,
+std::unordered_map<int, CrossViewFit> PendingCrossViewFits(
+    const Workspace& workspace, const CompactSparseModel& model,
+    const std::vector<int>& image_ids, const std::vector<std::string>& reasons,
     const DvpPriorOptions& options) {
   if (!workspace.use_mono || options.CrossViewWeight() <= 0) return {};
-  std::vector<image_t> pending;
+  std::vector<int> pending;
   for (size_t k = 0; k < image_ids.size(); ++k) {
     if (!reasons[k].empty()) pending.push_back(image_ids[k]);
   }
   if (pending.empty()) return {};
-  return CrossViewFits(workspace, reconstruction, pending, options);
+  return CrossViewFits(workspace, model, pending, options);
 }
 
 // What the images of a run share while the pool computes their priors.
 class PriorRun {
  public:
-  PriorRun(const Workspace& workspace, const Reconstruction& reconstruction,
+  PriorRun(const Workspace& workspace, const CompactSparseModel& model,
            const DvpPriorOptions& options,
-           const std::unordered_map<image_t, CrossViewFit>& cross_view_fits)
+           const std::unordered_map<int, CrossViewFit>& cross_view_fits)
       : workspace_(workspace),
-        reconstruction_(reconstruction),
+        model_(model),
         options_(options),
         cross_view_fits_(cross_view_fits) {}
 
   // Computes and writes the prior of one image unless `reason` (to compute
   // it, ReasonsToCompute) is empty; logs its progress line. A failure is
   // the image's own: it goes to the summary.
-  void Process(image_t image_id, const std::string& reason) {
-    const Image& image = reconstruction_.Image(image_id);
-    const std::string& name = image.Name();
+  void Process(int view, const std::string& reason) {
+    const std::string& name = model_.views[view].name;
     if (reason.empty()) {
       std::lock_guard<std::mutex> lock(mutex_);
       ++summary.num_skipped;
@@ -521,8 +455,8 @@ class PriorRun {
     Timer timer;
     timer.Start();
     try {
-      ImagePriorInput input = LoadImageInput(workspace_, reconstruction_, image);
-      const auto fit = cross_view_fits_.find(image_id);
+      ImagePriorInput input = LoadImageInput(workspace_, model_, view);
+      const auto fit = cross_view_fits_.find(view);
       if (fit != cross_view_fits_.end()) input.cross_view = fit->second;
       const ImagePrior prior = ComputeImagePrior(input, options_);
       WriteImagePrior(workspace_.priors_dir, name, prior, input.gray, options_.write_previews);
@@ -551,9 +485,9 @@ class PriorRun {
   }
 
   const Workspace& workspace_;
-  const Reconstruction& reconstruction_;
+  const CompactSparseModel& model_;
   const DvpPriorOptions& options_;
-  const std::unordered_map<image_t, CrossViewFit>& cross_view_fits_;
+  const std::unordered_map<int, CrossViewFit>& cross_view_fits_;
   std::mutex mutex_;
   std::atomic<int> finished_{0};
 };
@@ -562,20 +496,20 @@ class PriorRun {
 
 PriorExtractionSummary DvpPriorExtractor::Run() {
   THROW_CHECK(options_.Check()) << "Invalid DvpPriors options.";
-  const Workspace workspace = OpenWorkspace(options_, workspace_path_);
+  const WorkspacePaths paths(workspace_path_);
   const ShardSelection selection = options_.Selection();
-  const RunLocks locks(workspace_path_, selection);
-  CheckWritableDir(workspace.priors_dir);
-  if (selection.All()) RemoveStaleTemporaries(workspace.priors_dir);
-  const Reconstruction reconstruction =
-      ReadSparseModel((fs::path(workspace_path_) / "sparse").string());
-  const std::vector<image_t> image_ids = SelectImages(reconstruction, selection);
+  Workspace workspace;
+  const OpenedWorkspace opened(
+      paths, WorkspaceLayout::kColmap, "dvp_prior_extractor", selection,
+      [&] { workspace = ResolveInputs(options_, paths); }, {paths.PriorsDir()});
+  const CompactSparseModel model = opened.ReadModel(SparseModelParts::kWithObservations);
+  const std::vector<int> image_ids = SelectViews(model, selection, "--DvpPriors.image_names");
   const std::vector<std::string> reasons =
-      ReasonsToCompute(workspace, reconstruction, image_ids, options_);
-  const std::unordered_map<image_t, CrossViewFit> cross_view_fits =
-      PendingCrossViewFits(workspace, reconstruction, image_ids, reasons, options_);
+      ReasonsToCompute(workspace, model, image_ids, options_);
+  const std::unordered_map<int, CrossViewFit> cross_view_fits =
+      PendingCrossViewFits(workspace, model, image_ids, reasons, options_);
 
-  PriorRun run(workspace, reconstruction, options_, cross_view_fits);
+  PriorRun run(workspace, model, options_, cross_view_fits);
   run.summary.num_images = static_cast<int>(image_ids.size());
   ThreadPool pool(GetEffectiveNumThreads(options_.num_threads));
   for (size_t k = 0; k < image_ids.size(); ++k) {

@@ -5,6 +5,7 @@
 #include "colmap/mvs/dvp/util/mat_file.h"
 #include "colmap/mvs/dvp/util/png_file.h"
 #include "colmap/mvs/dvp/util/gray_image.h"
+#include "colmap/mvs/dvp/workspace/workspace_paths.h"
 #include "colmap/sensor/bitmap.h"
 #include "colmap/util/endian.h"
 #include "colmap/util/logging.h"
@@ -159,8 +160,7 @@ Grid<uint8_t> RenderInverseDepth(const Grid<float>& inverse_depth) {
 }
 
 std::string PriorsDirectory(const std::string& workspace_path) {
-  return (std::filesystem::path(workspace_path) / "stereo" / "dvp_priors")
-      .string();
+  return WorkspacePaths(workspace_path).PriorsDir();
 }
 
 std::string LabelMapPath(const std::string& priors_dir,

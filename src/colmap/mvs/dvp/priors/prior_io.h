@@ -80,7 +80,8 @@ Grid<Rgb> RenderLabels(const Grid<int32_t>& labels,
 // where missing (NaN).
 Grid<uint8_t> RenderInverseDepth(const Grid<float>& inverse_depth);
 
-// Where the files of one image live.
+// Where the files of one image live; the folder is the workspace's
+// (workspace/workspace_paths.h).
 std::string PriorsDirectory(const std::string& workspace_path);
 std::string LabelMapPath(const std::string& priors_dir,
                          const std::string& image_name);

@@ -24,8 +24,8 @@ add_library(colmap_dvp_stereo STATIC
 target_include_directories(colmap_dvp_stereo PUBLIC "${PROJECT_SOURCE_DIR}/src")
 # The controller knows the priors only through their file format (prior_io).
 target_link_libraries(colmap_dvp_stereo PUBLIC
-  colmap_dvp_kernel colmap_dvp_priors colmap_dvp_util colmap_mvs colmap_math colmap_sensor
-  colmap_util)
+  colmap_dvp_kernel colmap_dvp_priors colmap_dvp_workspace colmap_dvp_util colmap_mvs colmap_math
+  colmap_sensor colmap_util)
 
 if(DVP_TESTS_ENABLED)
   dvp_add_test(dvp_stereo_work_queue_test

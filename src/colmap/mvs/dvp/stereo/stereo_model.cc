@@ -7,6 +7,7 @@
 
 #include "colmap/geometry/triangulation.h"
 #include "colmap/mvs/dvp/stereo/depth_range.h"
+#include "colmap/mvs/dvp/workspace/workspace_paths.h"
 #include "colmap/math/math.h"
 #include "colmap/util/logging.h"
 #include "colmap/util/misc.h"
@@ -75,8 +76,8 @@ StereoModel StereoModel::Read(const std::string& workspace_path, const std::stri
   std::string format_lower = format;
   StringToLower(&format_lower);
   if (format_lower == "colmap") {
-    return StereoModel(ReadCompactSparseModel(JoinPaths(workspace_path, "sparse")),
-                       JoinPaths(workspace_path, "images"));
+    const WorkspacePaths paths(workspace_path);
+    return StereoModel(ReadCompactSparseModel(paths.SparseDir()), paths.ImagesDir());
   }
   Model model;
   model.Read(workspace_path, format);

@@ -7,7 +7,6 @@
 
 #include "colmap/mvs/dvp/priors/prior_io.h"
 #include "colmap/mvs/dvp/stereo/image_pyramid.h"
-#include "colmap/mvs/dvp/util/atomic_file.h"
 #include "colmap/mvs/dvp/util/depth_values.h"
 #include "colmap/mvs/dvp/util/gray_image.h"
 #include "colmap/mvs/dvp/util/mat_file.h"
@@ -57,59 +56,38 @@ void RemoveQuietly(const std::string& path) {
 
 }  // namespace
 
-const char* MapTypeName(MapType type) {
-  return type == MapType::kGeometric ? "geometric" : "photometric";
-}
-
 DvpWorkspace::DvpWorkspace(const std::string& workspace_path,
                            const std::string& workspace_format,
                            const std::string& config_path, const std::string& prior_path,
                            int max_image_size, const ShardSelection& shard)
-    : workspace_path_(workspace_path) {
+    : paths_(workspace_path) {
   std::string format = workspace_format;
   StringToLower(&format);
   if (format != "colmap" && format != "pmvs") {
     throw std::runtime_error("--workspace_format must be COLMAP or PMVS, not '" +
                              workspace_format + "'.");
   }
-  if (!ExistsDir(workspace_path)) {
-    throw std::runtime_error("Workspace " + workspace_path + " does not exist.");
-  }
+  config_path_ = config_path.empty() ? paths_.PatchMatchConfigPath() : config_path;
+  priors_dir_ = prior_path.empty() ? paths_.PriorsDir() : prior_path;
   // A prior folder the user named must exist: without it the run would
   // finish without the prior, as one before dvp_prior_extractor does, and a
   // typing error would pass for a result. The default folder may be absent.
-  if (!prior_path.empty() && !ExistsDir(prior_path)) {
-    throw std::runtime_error("--DvpPatchMatchStereo.prior_path " + prior_path +
-                             " does not exist (or is no folder). Fix the path, or leave it "
-                             "empty for " + PriorsDirectory(workspace_path) + ".");
-  }
-  stereo_dir_ = JoinPaths(workspace_path, "stereo");
-  config_path_ = config_path.empty() ? JoinPaths(stereo_dir_, "patch-match.cfg") : config_path;
-  priors_dir_ = prior_path.empty() ? PriorsDirectory(workspace_path) : prior_path;
-  depth_dir_ = JoinPaths(stereo_dir_, "depth_maps");
-  normal_dir_ = JoinPaths(stereo_dir_, "normal_maps");
-  const std::string lock_prefix = JoinPaths(stereo_dir_, ".dvp_patch_match_stereo");
-  lock_ = std::make_unique<ProcessLock>(lock_prefix + ".lock", "dvp_patch_match_stereo",
-                                        shard.All() ? LockMode::kExclusive : LockMode::kShared);
-  if (!shard.All()) {
-    shard_lock_ = std::make_unique<ProcessLock>(
-        shard.LockFileName(lock_prefix), "dvp_patch_match_stereo of " + shard.Describe());
-  }
-  for (const std::string& dir : {depth_dir_, normal_dir_, ResumeDir()}) CheckWritableDir(dir);
-  if (shard.All()) RemoveTemporariesOfDeadRuns();
+  const auto check_prior_path = [&] {
+    if (!prior_path.empty() && !ExistsDir(prior_path)) {
+      throw std::runtime_error("--DvpPatchMatchStereo.prior_path " + prior_path +
+                               " does not exist (or is no folder). Fix the path, or leave it "
+                               "empty for " + paths_.PriorsDir() + ".");
+    }
+  };
+  opened_ = std::make_unique<OpenedWorkspace>(
+      paths_, format == "colmap" ? WorkspaceLayout::kColmap : WorkspaceLayout::kPmvs,
+      "dvp_patch_match_stereo", shard, check_prior_path,
+      std::vector<std::string>{paths_.DepthMapsDir(), paths_.NormalMapsDir(), ResumeDir()});
   ReadModel(format, max_image_size);
 }
 
 void DvpWorkspace::ReadModel(const std::string& format, int max_image_size) {
-  if (format == "colmap") {
-    const std::string sparse = JoinPaths(workspace_path_, "sparse");
-    if (!ExistsFile(JoinPaths(sparse, "images.bin")) &&
-        !ExistsFile(JoinPaths(sparse, "images.txt"))) {
-      throw std::runtime_error("No sparse model in " + sparse +
-                               " (images.bin or images.txt); run colmap image_undistorter first.");
-    }
-  }
-  model_ = StereoModel::Read(workspace_path_, format);
+  model_ = StereoModel::Read(paths_.Root(), format);
   for (size_t i = 0; i < model_.NumImages(); ++i) {
     const Image& image = model_.GetImage(static_cast<int>(i));
     original_sizes_.emplace_back(image.GetWidth(), image.GetHeight());
@@ -200,24 +178,20 @@ HostImage DvpWorkspace::ReadPriorMap(const std::string& path, bool labels, int i
 }
 
 std::string DvpWorkspace::DepthMapPath(int image_idx, MapType type) const {
-  return JoinPaths(depth_dir_, ImageName(image_idx) + "." + MapTypeName(type) + ".bin");
+  return paths_.DepthMapPath(ImageName(image_idx), type);
 }
 
 std::string DvpWorkspace::NormalMapPath(int image_idx, MapType type) const {
-  return JoinPaths(normal_dir_, ImageName(image_idx) + "." + MapTypeName(type) + ".bin");
+  return paths_.NormalMapPath(ImageName(image_idx), type);
 }
 
-std::string DvpWorkspace::ResumeDir() const { return JoinPaths(stereo_dir_, "dvp_resume"); }
+std::string DvpWorkspace::ResumeDir() const { return paths_.ResumeDir(); }
 
 std::string DvpWorkspace::PlanLockPath() const {
-  return JoinPaths(stereo_dir_, ".dvp_patch_match_stereo.plan.lock");
+  return paths_.LockPrefix("dvp_patch_match_stereo") + ".plan.lock";
 }
 
-void DvpWorkspace::RemoveTemporariesOfDeadRuns() const {
-  for (const std::string& dir : {depth_dir_, normal_dir_, ResumeDir()}) {
-    RemoveStaleTemporaries(dir);
-  }
-}
+void DvpWorkspace::RemoveTemporariesOfDeadRuns() const { opened_->RemoveTemporariesOfDeadRuns(); }
 
 std::string DvpWorkspace::CheckMaps(int image_idx, MapType type) const {
   const Image& image = model_.GetImage(image_idx);

@@ -16,25 +16,22 @@
 
 #include "colmap/mvs/dvp/kernel/backend.h"
 #include "colmap/mvs/dvp/stereo/problem_config.h"
-#include "colmap/mvs/dvp/util/process_lock.h"
-#include "colmap/mvs/dvp/util/shard_selection.h"
 #include "colmap/mvs/dvp/stereo/stereo_model.h"
+#include "colmap/mvs/dvp/util/shard_selection.h"
+#include "colmap/mvs/dvp/workspace/opened_workspace.h"
+#include "colmap/mvs/dvp/workspace/workspace_paths.h"
 
 namespace colmap {
 namespace mvs {
 namespace dvp {
 
-// The two kinds of maps, named as COLMAP names them in its file names.
-enum class MapType { kPhotometric, kGeometric };
-const char* MapTypeName(MapType type);
-
 class DvpWorkspace {
  public:
-  // Checks the format and that the workspace holds a readable sparse model
-  // (util/compact_sparse_model's checks), takes the workspace's lock, creates the output
-  // folders and checks that they are writable, removes what killed runs
-  // left there (temporaries), and reads the model with its cameras
-  // downsized to max_image_size (> 0). An empty config_path is
+  // Checks the format, then opens the workspace as both commands do
+  // (workspace/opened_workspace.h: the workspace's checks, the prior_path
+  // check, the lock, the output folders checked writable and rid of what
+  // killed runs left there), and reads the model (util/compact_sparse_model's
+  // checks) with its cameras downsized to max_image_size (> 0). An empty config_path is
   // stereo/patch-match.cfg, an empty prior_path stereo/dvp_priors (which
   // may be absent: a run without priors); a prior_path given must exist.
   // Throws naming the file and the fix. A run of one shard (`shard` not All())
@@ -90,14 +87,10 @@ class DvpWorkspace {
   void ReadModel(const std::string& format, int max_image_size);
   HostImage ReadPriorMap(const std::string& path, bool labels, int image_idx) const;
 
-  std::string workspace_path_;
-  std::unique_ptr<ProcessLock> lock_;
-  std::unique_ptr<ProcessLock> shard_lock_;
-  std::string stereo_dir_;
+  WorkspacePaths paths_;
+  std::unique_ptr<OpenedWorkspace> opened_;
   std::string config_path_;
   std::string priors_dir_;
-  std::string depth_dir_;
-  std::string normal_dir_;
   StereoModel model_;
   // Image sizes before max_image_size: the prior's maps have these.
   std::vector<std::pair<int, int>> original_sizes_;

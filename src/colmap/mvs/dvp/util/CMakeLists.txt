@@ -2,9 +2,9 @@
 # evaluator: checked atomic writes, the Mat and PNG writers built on them,
 # the checks of a depth map's values and of image names, the per-workspace
 # process lock, the commands' exit on SIGTERM and SIGINT, the shard
-# selection of sharded runs, the checked sparse-model readers (a
-# Reconstruction, or the compact one of dense stereo) and the workspace
-# image reader.
+# selection of sharded runs, the checked sparse-model reader (the compact,
+# streaming one of both commands; text models through a checked
+# Reconstruction) and the workspace image reader.
 add_library(colmap_dvp_util STATIC
   grid.h
   option_spec.h shared_options.h shared_options.inc

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <functional>
 #include <unordered_map>
+#include <utility>
 
 #include "colmap/mvs/dvp/util/sparse_model.h"
 #include "colmap/mvs/dvp/util/sparse_model_errors.h"
@@ -87,6 +88,7 @@ class BinaryFile {
 struct CameraEntry {
   size_t width = 0, height = 0;
   RowMajor3f K;
+  double focal_x = 0, focal_y = 0, principal_x = 0, principal_y = 0;
 };
 
 std::unordered_map<camera_t, CameraEntry> ReadCameras(const std::string& path) {
@@ -107,7 +109,10 @@ std::unordered_map<camera_t, CameraEntry> ReadCameras(const std::string& path) {
     if (!camera.VerifyParams()) {
       file.Fail("camera " + std::to_string(camera.camera_id) + " has invalid parameters");
     }
-    const CameraEntry entry{camera.width, camera.height, camera.CalibrationMatrix().cast<float>()};
+    const CameraEntry entry{camera.width,          camera.height,
+                            camera.CalibrationMatrix().cast<float>(),
+                            camera.FocalLengthX(), camera.FocalLengthY(),
+                            camera.PrincipalPointX(), camera.PrincipalPointY()};
     if (!cameras.emplace(camera.camera_id, entry).second) {
       file.Fail("camera " + std::to_string(camera.camera_id) + " is listed twice");
     }
@@ -125,10 +130,16 @@ struct ImageEntry {
   std::vector<char> points2D;
 
   size_t NumPoints2D() const { return points2D.size() / kPoint2DBytes; }
-  point3D_t Point3DId(size_t k) const {
-    point3D_t id;
-    std::memcpy(&id, points2D.data() + k * kPoint2DBytes + kPoint2DIdOffset, sizeof(id));
-    return LittleEndianToNative(id);
+  point3D_t Point3DId(size_t k) const { return Field<point3D_t>(k, kPoint2DIdOffset); }
+  // The keypoint's x (coordinate 0) or y (1).
+  double Coordinate(size_t k, int c) const { return Field<double>(k, c * sizeof(double)); }
+
+ private:
+  template <typename T>
+  T Field(size_t k, size_t offset) const {
+    T value;
+    std::memcpy(&value, points2D.data() + k * kPoint2DBytes + offset, sizeof(value));
+    return LittleEndianToNative(value);
   }
 };
 
@@ -159,7 +170,7 @@ void ForEachImage(const std::string& path, const std::function<void(const ImageE
 
 // The model's views from cameras.bin and images.bin; `view_of_image` gets
 // each image id's view.
-void ReadViews(const SparseModelFiles& files, CompactSparseModel* model,
+void ReadViews(const SparseModelFiles& files, bool keep_observations, CompactSparseModel* model,
                std::unordered_map<image_t, int>* view_of_image) {
   const std::unordered_map<camera_t, CameraEntry> cameras = ReadCameras(files.cameras);
   ForEachImage(files.images, [&](const ImageEntry& image) {
@@ -178,18 +189,26 @@ void ReadViews(const SparseModelFiles& files, CompactSparseModel* model,
     Eigen::Map<RowMajor3f>(view.R) = image.cam_from_world.rotation.toRotationMatrix().cast<float>();
     Eigen::Map<Eigen::Vector3f>(view.T) = image.cam_from_world.translation.cast<float>();
     model->views.push_back(std::move(view));
+    if (keep_observations) {
+      const CameraEntry& c = camera->second;
+      model->view_observations.push_back({image.image_id, c.focal_x, c.focal_y, c.principal_x,
+                                          c.principal_y, image.cam_from_world, {}});
+    }
   });
   if (model->views.empty()) ThrowNoImages(files);
 }
 
-// The model's points and tracks from points3D.bin; returns the point ids,
-// sorted (each once).
-std::vector<point3D_t> ReadPoints(const SparseModelFiles& files,
-                                  const std::unordered_map<image_t, int>& view_of_image,
-                                  CompactSparseModel* model) {
+// Each point's id and its index in the model, sorted by id.
+using PointIndex = std::vector<std::pair<point3D_t, uint32_t>>;
+
+// The model's points and tracks from points3D.bin; returns their index
+// (each id once).
+PointIndex ReadPoints(const SparseModelFiles& files,
+                      const std::unordered_map<image_t, int>& view_of_image,
+                      bool keep_observations, CompactSparseModel* model) {
   BinaryFile file(files.points);
   const size_t num_points = file.ReadCount(kMinPoint3DBytes, "points");
-  std::vector<point3D_t> point_ids;
+  PointIndex point_ids;
   point_ids.reserve(num_points);
   model->xyz.reserve(3 * num_points);
   model->track_begin.reserve(num_points + 1);
@@ -201,8 +220,11 @@ std::vector<point3D_t> ReadPoints(const SparseModelFiles& files,
   std::vector<char> track;
   for (size_t i = 0; i < num_points; ++i) {
     const point3D_t point_id = file.Read<point3D_t>();
-    point_ids.push_back(point_id);
-    for (int k = 0; k < 3; ++k) model->xyz.push_back(static_cast<float>(file.Read<double>()));
+    point_ids.emplace_back(point_id, static_cast<uint32_t>(i));
+    Eigen::Vector3d xyz;
+    for (int k = 0; k < 3; ++k) xyz(k) = file.Read<double>();
+    for (int k = 0; k < 3; ++k) model->xyz.push_back(static_cast<float>(xyz(k)));
+    if (keep_observations) model->point_xyz.push_back(xyz);
     for (int k = 0; k < 3; ++k) file.Read<uint8_t>();  // colour
     file.Read<double>();                                // reprojection error
     track.resize(file.ReadCount(kTrackElementBytes, "track elements") * kTrackElementBytes);
@@ -221,29 +243,63 @@ std::vector<point3D_t> ReadPoints(const SparseModelFiles& files,
   }
   file.ExpectEnd();
   std::sort(point_ids.begin(), point_ids.end());
-  const auto twice = std::adjacent_find(point_ids.begin(), point_ids.end());
+  const auto twice = std::adjacent_find(
+      point_ids.begin(), point_ids.end(),
+      [](const auto& a, const auto& b) { return a.first == b.first; });
   if (twice != point_ids.end()) {
-    ThrowUnreadable(files.points, "point id " + std::to_string(*twice) + " is listed twice");
+    ThrowUnreadable(files.points, "point id " + std::to_string(twice->first) + " is listed twice");
   }
   return point_ids;
 }
 
-CompactSparseModel ReadBinaryModel(const SparseModelFiles& files) {
+CompactSparseModel ReadBinaryModel(const SparseModelFiles& files, bool keep_observations) {
   CompactSparseModel model;
   std::unordered_map<image_t, int> view_of_image;
-  ReadViews(files, &model, &view_of_image);
-  const std::vector<point3D_t> point_ids = ReadPoints(files, view_of_image, &model);
+  ReadViews(files, keep_observations, &model, &view_of_image);
+  const PointIndex point_ids = ReadPoints(files, view_of_image, keep_observations, &model);
   // Second pass: the points an image observes are known only now.
+  size_t view = 0;
   ForEachImage(files.images, [&](const ImageEntry& image) {
     for (size_t k = 0; k < image.NumPoints2D(); ++k) {
       const point3D_t id = image.Point3DId(k);
-      if (id != kInvalidPoint3DId &&
-          !std::binary_search(point_ids.begin(), point_ids.end(), id)) {
+      if (id == kInvalidPoint3DId) continue;
+      const auto it = std::lower_bound(point_ids.begin(), point_ids.end(),
+                                       std::make_pair(id, uint32_t{0}));
+      if (it == point_ids.end() || it->first != id) {
         ThrowMissingPoint(files, image.name, id, point_ids.size());
       }
+      if (keep_observations) {
+        model.view_observations[view].observations.push_back(
+            {image.Coordinate(k, 0), image.Coordinate(k, 1), it->second});
+      }
     }
+    ++view;
   });
   return model;
+}
+
+// The observations of CompactFromReconstruction's views, `index_of_point`
+// giving each point id its index.
+void AddObservations(const Reconstruction& reconstruction,
+                     const std::unordered_map<point3D_t, uint32_t>& index_of_point,
+                     CompactSparseModel* model) {
+  for (const image_t image_id : reconstruction.RegImageIds()) {
+    const Image& image = reconstruction.Image(image_id);
+    const Camera& camera = reconstruction.Camera(image.CameraId());
+    CompactSparseModel::ViewObservations view;
+    view.image_id = image_id;
+    view.focal_x = camera.FocalLengthX();
+    view.focal_y = camera.FocalLengthY();
+    view.principal_x = camera.PrincipalPointX();
+    view.principal_y = camera.PrincipalPointY();
+    view.cam_from_world = image.CamFromWorld();
+    for (const Point2D& point2D : image.Points2D()) {
+      if (!point2D.HasPoint3D()) continue;
+      view.observations.push_back(
+          {point2D.xy.x(), point2D.xy.y(), index_of_point.at(point2D.point3D_id)});
+    }
+    model->view_observations.push_back(std::move(view));
+  }
 }
 
 }  // namespace
@@ -263,7 +319,8 @@ bool TrackViews::operator==(const TrackViews& other) const {
   return true;
 }
 
-CompactSparseModel CompactFromReconstruction(const Reconstruction& reconstruction) {
+CompactSparseModel CompactFromReconstruction(const Reconstruction& reconstruction,
+                                             const SparseModelParts parts) {
   CompactSparseModel model;
   std::unordered_map<image_t, int> view_of_image;
   for (const image_t image_id : reconstruction.RegImageIds()) {
@@ -279,22 +336,30 @@ CompactSparseModel CompactFromReconstruction(const Reconstruction& reconstructio
     view_of_image.emplace(image_id, static_cast<int>(model.views.size()));
     model.views.push_back(std::move(view));
   }
+  const bool keep_observations = parts == SparseModelParts::kWithObservations;
+  std::unordered_map<point3D_t, uint32_t> index_of_point;
   model.xyz.reserve(3 * reconstruction.NumPoints3D());
   for (const auto& [point_id, point] : reconstruction.Points3D()) {
+    if (keep_observations) {
+      index_of_point.emplace(point_id, static_cast<uint32_t>(model.NumPoints()));
+      model.point_xyz.push_back(point.xyz);
+    }
     for (int k = 0; k < 3; ++k) model.xyz.push_back(static_cast<float>(point.xyz(k)));
     for (const TrackElement& element : point.track.Elements()) {
       model.track_views.push_back(view_of_image.at(element.image_id));
     }
     model.track_begin.push_back(model.track_views.size());
   }
+  if (keep_observations) AddObservations(reconstruction, index_of_point, &model);
   return model;
 }
 
-CompactSparseModel ReadCompactSparseModel(const std::string& sparse_dir) {
+CompactSparseModel ReadCompactSparseModel(const std::string& sparse_dir,
+                                          const SparseModelParts parts) {
   const SparseModelFiles files = FindSparseModelFiles(sparse_dir);
-  if (files.text) return CompactFromReconstruction(ReadSparseModel(sparse_dir));
+  if (files.text) return CompactFromReconstruction(ReadSparseModel(sparse_dir), parts);
   CheckNoDisagreeingModel(files);
-  return ReadBinaryModel(files);
+  return ReadBinaryModel(files, parts == SparseModelParts::kWithObservations);
 }
 
 }  // namespace dvp

@@ -55,8 +55,30 @@ struct CompactSparseModel {
   std::vector<size_t> track_begin{0};
   TrackViews track_views;
 
+  // What the priors fit their coarse depth to, kept only when the reader is
+  // asked for it, in double as Reconstruction keeps it (the priors' outputs
+  // are those of its values): per view its image id, camera and pose, and
+  // its keypoints that observe a point, in the images file's order.
+  struct Observation {
+    double x = 0, y = 0;  // the keypoint
+    uint32_t point = 0;   // the point's index: xyz[3 * point], point_xyz[point]
+  };
+  struct ViewObservations {
+    image_t image_id = kInvalidImageId;
+    double focal_x = 0, focal_y = 0, principal_x = 0, principal_y = 0;
+    Rigid3d cam_from_world;
+    std::vector<Observation> observations;
+  };
+  // Empty, or one entry per view and per point.
+  std::vector<ViewObservations> view_observations;
+  std::vector<Eigen::Vector3d> point_xyz;
+
   size_t NumPoints() const { return track_begin.size() - 1; }
 };
+
+// Which parts of the model a reader keeps: the geometry dense stereo needs,
+// or that and the observations the priors need.
+enum class SparseModelParts { kGeometry, kWithObservations };
 
 // Reads the model in `sparse_dir` (binary if all three .bin files exist,
 // else text, as Reconstruction::Read) with the checks of ReadSparseModel:
@@ -64,12 +86,15 @@ struct CompactSparseModel {
 // twice, an image of a camera that cameras lacks, an observation of a point
 // that points3D lacks and a track element of an image that images lacks
 // throw std::invalid_argument naming the file. Binary files are read
-// entry by entry; text ones through ReadSparseModel.
-CompactSparseModel ReadCompactSparseModel(const std::string& sparse_dir);
+// entry by entry; text ones through ReadSparseModel. The one reader of a
+// workspace's model: both commands read it through it.
+CompactSparseModel ReadCompactSparseModel(
+    const std::string& sparse_dir, SparseModelParts parts = SparseModelParts::kGeometry);
 
 // The registered images in RegImageIds' order and the points in Points3D's,
 // as mvs::Model reads a Reconstruction.
-CompactSparseModel CompactFromReconstruction(const Reconstruction& reconstruction);
+CompactSparseModel CompactFromReconstruction(
+    const Reconstruction& reconstruction, SparseModelParts parts = SparseModelParts::kGeometry);
 
 }  // namespace dvp
 }  // namespace mvs

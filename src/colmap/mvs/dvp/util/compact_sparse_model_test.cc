@@ -49,6 +49,55 @@ TEST(CompactSparseModel, ReadsTextAndBinaryAsReconstructionHasThem) {
   }
 }
 
+// Image 2's first keypoint observes no point, image 3 is turned and moved.
+fs::path WriteObservedModel(const std::string& name, bool text) {
+  const fs::path dir = WriteSparseModel(name, text, 3, 2);
+  Reconstruction rec;
+  rec.Read(dir.string());
+  rec.DeleteObservation(2, 0);
+  rec.Image(3).CamFromWorld() =
+      Rigid3d(Eigen::Quaterniond(0.9, 0.1, -0.3, 0.2).normalized(), Eigen::Vector3d(0.1, -2, 3));
+  if (text) {
+    rec.WriteText(dir.string());
+  } else {
+    rec.WriteBinary(dir.string());
+  }
+  return dir;
+}
+
+// The priors' outputs are those of Reconstruction's values: the kept
+// observations must be them to the bit, in keypoint order, without the
+// keypoints that observe no point.
+TEST(CompactSparseModel, KeepsTheObservationsOfReconstructionWhenAsked) {
+  for (const bool text : {true, false}) {
+    const fs::path dir = WriteObservedModel(text ? "compact_obs_text" : "compact_obs_bin", text);
+    EXPECT_TRUE(ReadCompactSparseModel(dir.string()).view_observations.empty());
+    const CompactSparseModel model =
+        ReadCompactSparseModel(dir.string(), SparseModelParts::kWithObservations);
+    const Reconstruction rec = ReadSparseModel(dir.string());
+    ASSERT_EQ(model.view_observations.size(), 3u);
+    ASSERT_EQ(model.point_xyz.size(), 2u);
+    for (size_t v = 0; v < 3; ++v) {
+      const CompactSparseModel::ViewObservations& view = model.view_observations[v];
+      const colmap::Image& image = rec.Image(view.image_id);
+      EXPECT_EQ(image.Name(), model.views[v].name);
+      EXPECT_EQ(view.focal_x, 50.0);
+      EXPECT_EQ(view.principal_y, 24.0);
+      EXPECT_EQ(view.cam_from_world.rotation.coeffs(), image.CamFromWorld().rotation.coeffs());
+      EXPECT_EQ(view.cam_from_world.translation, image.CamFromWorld().translation);
+      ASSERT_EQ(view.observations.size(), view.image_id == 2 ? 1u : 2u);
+      size_t k = 0;
+      for (const Point2D& point2D : image.Points2D()) {
+        if (!point2D.HasPoint3D()) continue;
+        EXPECT_EQ(view.observations[k].x, point2D.xy.x());
+        EXPECT_EQ(model.point_xyz[view.observations[k].point],
+                  rec.Point3D(point2D.point3D_id).xyz);
+        ++k;
+      }
+    }
+  }
+}
+
 TEST(CompactSparseModel, TruncatedBinaryFilesAreNamed) {
   for (const char* name : {"cameras.bin", "images.bin", "points3D.bin"}) {
     for (const size_t cut : {1, 9}) {

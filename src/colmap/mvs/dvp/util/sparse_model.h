@@ -1,9 +1,10 @@
 // Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
-// The checked reader of a workspace's sparse model, for both commands.
-// COLMAP's reader accepts a truncated images.txt (it reads the images before
-// the cut) and a points3D file that lacks the points its images refer to;
-// its users then fail with an uncaught unordered_map::at that names no file,
-// or silently work on a fraction of the images.
+// The checked Reconstruction of a sparse model: what the one reader of both
+// commands (compact_sparse_model.h) reads text models through. COLMAP's
+// reader accepts a truncated images.txt (it reads the images before the
+// cut) and a points3D file that lacks the points its images refer to; its
+// users then fail with an uncaught unordered_map::at that names no file, or
+// silently work on a fraction of the images.
 #pragma once
 
 #include <string>
