@@ -2,9 +2,9 @@
 # GT-free view consistency and PNG previews; dvp_evaluate is its CLI.
 # It reads COLMAP's file formats only (benchmark/ never links the kernel);
 # colmap/mvs/mat.h is header-only, so colmap_mvs (and CUDA) is not needed.
-# Its atomic writes are colmap_dvp_util's, a file helper, not the kernel.
+# Its atomic writes are colmap_dvp_util's and a workspace's layout is
+# colmap_dvp_workspace's (file helpers, not the kernel).
 add_library(dvp_eval STATIC
-  atomic_file.h atomic_file.cc
   cloud_metrics.h cloud_metrics.cc
   compose.h compose.cc
   depth_metrics.h depth_metrics.cc
@@ -23,7 +23,8 @@ add_library(dvp_eval STATIC
 target_include_directories(dvp_eval PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 find_package(Threads REQUIRED)
 target_link_libraries(dvp_eval PUBLIC
-  colmap_dvp_util colmap_scene colmap_sensor colmap_util Threads::Threads)
+  colmap_dvp_workspace colmap_dvp_util colmap_scene colmap_sensor colmap_util
+  Threads::Threads)
 
 add_executable(dvp_evaluate dvp_evaluate.cc)
 target_link_libraries(dvp_evaluate PRIVATE dvp_eval)

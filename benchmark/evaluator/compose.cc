@@ -1,12 +1,12 @@
 // Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 #include "compose.h"
 
-#include "atomic_file.h"
 #include "evaluation.h"
 #include "previews.h"
 #include "scene_io.h"
 #include "workspace_paths.h"
 
+#include "colmap/mvs/dvp/util/png_file.h"
 #include "colmap/sensor/bitmap.h"
 #include "colmap/util/logging.h"
 #include "colmap/util/misc.h"
@@ -126,7 +126,7 @@ std::vector<std::string> ComposeSideBySide(const ComposeOptions& options) {
 
   const std::string parent = GetParentDir(options.output_path);
   if (!parent.empty()) CreateDirIfNotExists(parent, /*recursive=*/true);
-  WritePngAtomically(options.output_path, ComposeGrid(rows, /*gap=*/4));
+  mvs::dvp::WritePngFile(options.output_path, ComposeGrid(rows, /*gap=*/4));
   return names;
 }
 

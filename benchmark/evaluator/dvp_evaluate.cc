@@ -7,8 +7,8 @@
 #include "evaluation.h"
 #include "flags.h"
 
-#include "atomic_file.h"
 
+#include "colmap/mvs/dvp/util/atomic_file.h"
 #include "colmap/util/logging.h"
 
 #include <iostream>
@@ -89,7 +89,7 @@ int RunEvaluate(const std::vector<std::string>& args) {
   const EvaluationReport report = Evaluate(options);
   const std::string output_json = flags.Get("output_json", "");
   if (!output_json.empty()) {
-    WriteFileAtomically(output_json, ReportToJson(report, options).Dump());
+    mvs::dvp::WriteFileAtomically(output_json, ReportToJson(report, options).Dump());
   }
   std::cout << ReportSummary(report, options) << std::flush;
   return 0;

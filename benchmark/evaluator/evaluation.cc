@@ -1,12 +1,12 @@
 // Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 #include "evaluation.h"
 
-#include "atomic_file.h"
 #include "point_cloud.h"
 #include "previews.h"
 #include "scene_io.h"
 #include "workspace_paths.h"
 
+#include "colmap/mvs/dvp/util/png_file.h"
 #include "colmap/util/logging.h"
 #include "colmap/util/misc.h"
 
@@ -194,9 +194,9 @@ EvaluationReport Evaluate(const EvaluationOptions& options) {
       if (preview && estimate != nullptr) {
         auto range = scene_views.sparse_depth_range[v];
         if (range.second <= range.first) range = DepthRange(*estimate);
-        WritePngAtomically(preview_prefix + ".depth.png",
-                           RenderDepth(*estimate, range.first, range.second,
-                                       views[v].Width(), views[v].Height()));
+        mvs::dvp::WritePngFile(preview_prefix + ".depth.png",
+                               RenderDepth(*estimate, range.first, range.second,
+                                           views[v].Width(), views[v].Height()));
         report.previews_written.push_back(preview_prefix + ".depth.png");
       }
       continue;
@@ -228,14 +228,14 @@ EvaluationReport Evaluate(const EvaluationOptions& options) {
       const int width = static_cast<int>(gt_depth->GetWidth());
       const int height = static_cast<int>(gt_depth->GetHeight());
       if (estimate != nullptr) {
-        WritePngAtomically(preview_prefix + ".depth.png",
-                           RenderDepth(*estimate, range.first, range.second,
-                                       width, height));
+        mvs::dvp::WritePngFile(preview_prefix + ".depth.png",
+                               RenderDepth(*estimate, range.first, range.second,
+                                           width, height));
         report.previews_written.push_back(preview_prefix + ".depth.png");
       }
-      WritePngAtomically(preview_prefix + ".error.png",
-                         RenderError(estimate, *gt_depth, options.error_max,
-                                     width, height));
+      mvs::dvp::WritePngFile(preview_prefix + ".error.png",
+                             RenderError(estimate, *gt_depth, options.error_max,
+                                         width, height));
       report.previews_written.push_back(preview_prefix + ".error.png");
     }
   }

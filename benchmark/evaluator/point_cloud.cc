@@ -1,8 +1,8 @@
 // Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 #include "point_cloud.h"
 
-#include "atomic_file.h"
 
+#include "colmap/mvs/dvp/util/atomic_file.h"
 #include "colmap/util/endian.h"
 #include "colmap/util/logging.h"
 
@@ -375,7 +375,7 @@ void WritePly(const std::string& path,
       }
     }
   }
-  WriteFileAtomically(path, body);
+  mvs::dvp::WriteFileAtomically(path, body);
 }
 
 }  // namespace dvp_eval

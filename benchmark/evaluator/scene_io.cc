@@ -1,6 +1,7 @@
 // Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 #include "scene_io.h"
 
+#include "colmap/mvs/dvp/util/sparse_model.h"
 #include "colmap/scene/reconstruction.h"
 #include "colmap/sensor/bitmap.h"
 #include "colmap/util/logging.h"
@@ -53,8 +54,9 @@ SceneViews ReadSceneViews(const std::string& sparse_path) {
   THROW_CHECK(ExistsDir(sparse_path))
       << sparse_path << ": no sparse model here; give the scene or dense "
       << "workspace folder that contains sparse/.";
-  Reconstruction reconstruction;
-  reconstruction.Read(sparse_path);
+  // The library's checked reader: a truncated or inconsistent model is named
+  // by file rather than evaluated on the part COLMAP's reader takes.
+  const Reconstruction reconstruction = mvs::dvp::ReadSparseModel(sparse_path);
 
   std::vector<image_t> image_ids = reconstruction.RegImageIds();
   std::sort(image_ids.begin(), image_ids.end(),

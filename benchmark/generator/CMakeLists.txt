@@ -20,9 +20,11 @@ add_library(dvp_scene_generator STATIC
   sparse_model.h sparse_model.cc
   workspace_io.h workspace_io.cc)
 target_include_directories(dvp_scene_generator PUBLIC "${PROJECT_SOURCE_DIR}")
-# mvs::Mat is header-only, so colmap_mvs (and its CUDA code) is not needed.
+# mvs::Mat is header-only, so colmap_mvs (and its CUDA code) is not needed;
+# the files are written by colmap_dvp_util's checked writers, where the
+# workspace's layout (colmap_dvp_workspace) puts them.
 target_link_libraries(dvp_scene_generator PUBLIC
-  colmap_scene colmap_sensor colmap_util)
+  colmap_dvp_workspace colmap_dvp_util colmap_scene colmap_sensor colmap_util)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(dvp_scene_generator PUBLIC OpenMP::OpenMP_CXX)
 endif()

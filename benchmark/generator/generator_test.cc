@@ -4,6 +4,7 @@
 #include "benchmark/generator/room_layout.h"
 #include "benchmark/generator/scene_generator.h"
 #include "benchmark/generator/workspace_io.h"
+#include "colmap/mvs/dvp/util/npy_file.h"
 #include "colmap/mvs/mat.h"
 #include "colmap/scene/reconstruction.h"
 #include "colmap/sensor/bitmap.h"
@@ -387,7 +388,7 @@ TEST_F(TinyScene, MonoDepthIsAffineInInverseGtDepth) {
     const std::string npy = ReadAll(*dir_ + "/mono_depth/" + stem + ".npy");
     const int w = 518;
     const int h = 389;  // 150 * 518 / 200, rounded
-    const std::string header = NpyHeaderFloat32(h, w);
+    const std::string header = mvs::dvp::NpyFloat32Header(h, w);
     ASSERT_EQ(npy.substr(0, header.size()), header) << stem;
     ASSERT_EQ(npy.size(), header.size() + sizeof(float) * w * h);
     const mvs::Mat<float> depth = ReadGt("depth_maps", name);

@@ -9,6 +9,10 @@
 #include "benchmark/generator/scene_json.h"
 #include "benchmark/generator/sparse_model.h"
 #include "benchmark/generator/workspace_io.h"
+#include "colmap/mvs/dvp/util/atomic_file.h"
+#include "colmap/mvs/dvp/util/mat_file.h"
+#include "colmap/mvs/dvp/util/npy_file.h"
+#include "colmap/mvs/dvp/workspace/workspace_paths.h"
 #include "colmap/util/logging.h"
 #include "colmap/util/misc.h"
 #include "colmap/util/timer.h"
@@ -66,8 +70,25 @@ void WriteStereoConfigs(const std::string& root,
     patch_match << view.name << "\n__auto__, " << n << "\n";
     fusion << view.name << "\n";
   }
-  WriteFileAtomic(JoinPaths(root, "stereo/patch-match.cfg"), patch_match.str());
-  WriteFileAtomic(JoinPaths(root, "stereo/fusion.cfg"), fusion.str());
+  const mvs::dvp::WorkspacePaths paths(root);
+  mvs::dvp::WriteFileAtomically(paths.PatchMatchConfigPath(), patch_match.str());
+  mvs::dvp::WriteFileAtomically(JoinPaths(paths.StereoDir(), "fusion.cfg"),
+                                fusion.str());
+}
+
+// A map of the renderer's (width x height, row-major) in the library's
+// file formats.
+void WriteMat(const std::string& path, int width, int height, int depth,
+              const std::vector<float>& data) {
+  mvs::dvp::WriteMatFile(path, {width, height, depth, data});
+}
+
+void WriteMonoDepth(const std::string& path, const MonoDepthMap& mono) {
+  mvs::dvp::Grid<float> map;
+  map.width = mono.width;
+  map.height = mono.height;
+  map.data = mono.data;
+  mvs::dvp::WriteNpy(path, map);
 }
 
 // Pixels that show a thin structure (table legs, the pole).
@@ -128,13 +149,14 @@ GenerationSummary GenerateScene(const SceneOptions& unresolved) {
     const RenderedView rendered = RenderView(scene, camera, view, render_options);
     const int w = rendered.width;
     const int h = rendered.height;
-    WritePngAtomic(JoinPaths(root, "images", view.name), w, h, 3, rendered.rgb);
-    WriteMatAtomic(JoinPaths(root, "gt/depth_maps", view.name + ".bin"), w, h,
-                   1, rendered.depth);
-    WriteMatAtomic(JoinPaths(root, "gt/normal_maps", view.name + ".bin"), w, h,
-                   3, rendered.normals);
-    WriteMatAtomic(JoinPaths(root, "gt/segments", view.name + ".bin"), w, h, 1,
-                   rendered.segments);
+    WritePngAtomic(mvs::dvp::WorkspacePaths(root).ImagePath(view.name), w, h, 3,
+                   rendered.rgb);
+    WriteMat(JoinPaths(root, "gt/depth_maps", view.name + ".bin"), w, h, 1,
+             rendered.depth);
+    WriteMat(JoinPaths(root, "gt/normal_maps", view.name + ".bin"), w, h, 3,
+             rendered.normals);
+    WriteMat(JoinPaths(root, "gt/segments", view.name + ".bin"), w, h, 1,
+             rendered.segments);
     WritePngAtomic(JoinPaths(root, "gt/textureless", view.name + ".png"), w, h,
                    1, rendered.textureless);
 
@@ -146,8 +168,7 @@ GenerationSummary GenerateScene(const SceneOptions& unresolved) {
             : rendered.depth,
         w, h, mono_options);
     const std::string stem = view.name.substr(0, view.name.rfind('.'));
-    WriteNpyAtomic(JoinPaths(root, "mono_depth", stem + ".npy"),
-                   mono[i].height, mono[i].width, mono[i].data);
+    WriteMonoDepth(JoinPaths(root, "mono_depth", stem + ".npy"), mono[i]);
     cloud.AddView(camera, view, rendered);
     LOG(INFO) << "Rendered " << view.name << " (" << i + 1 << "/"
               << views.size() << ", " << timer.ElapsedSeconds() << " s)";
@@ -159,7 +180,7 @@ GenerationSummary GenerateScene(const SceneOptions& unresolved) {
   sparse_options.seed = options.seed;
   const Reconstruction sparse =
       BuildSparseModel(scene, camera, views, sparse_options);
-  WriteSparseModelAtomic(JoinPaths(root, "sparse"), sparse);
+  WriteSparseModelAtomic(mvs::dvp::WorkspacePaths(root).SparseDir(), sparse);
   WriteStereoConfigs(root, views, options.num_sources);
   WritePlyAtomic(JoinPaths(root, "gt/points.ply"), cloud.Points());
 
@@ -173,9 +194,10 @@ GenerationSummary GenerateScene(const SceneOptions& unresolved) {
         std::min<size_t>(summary.min_points3D_per_image, image.NumPoints3D());
   }
   // Last, so its presence marks a complete workspace.
-  WriteFileAtomic(JoinPaths(root, "gt/scene.json"),
-                  SceneJson(options, scene, camera, views, mono, sparse,
-                            summary.num_gt_points));
+  mvs::dvp::WriteFileAtomically(
+      JoinPaths(root, "gt/scene.json"),
+      SceneJson(options, scene, camera, views, mono, sparse,
+                summary.num_gt_points));
   LOG(INFO) << "Wrote " << root << ": " << summary.num_points3D
             << " sparse points (at least " << summary.min_points3D_per_image
             << " per image), " << summary.num_gt_points << " GT points, in "

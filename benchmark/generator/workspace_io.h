@@ -1,7 +1,8 @@
 // Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
-// Atomic writers for the files of a workspace: each file is written to
-// `<path>.tmp` and renamed into place, so a crash never leaves a
-// half-written file under its final name.
+// The scene's writers that colmap_dvp_util has no counterpart of; the rest
+// (plain files, Mat, NPY, PNG) are the library's checked atomic writers
+// (colmap/mvs/dvp/util/). These commit through a rename too, so a crash
+// never leaves a half-written file under its final name.
 #pragma once
 
 #include "colmap/scene/reconstruction.h"
@@ -14,31 +15,13 @@
 namespace colmap {
 namespace dvp_bench {
 
-void WriteFileAtomic(const std::string& path, const std::string& contents);
-
-// 8-bit PNG; `channels` 1 (grey) or 3 (interleaved RGB), rows top first.
+// 8-bit PNG of a raw buffer; `channels` 1 (grey) or 3 (interleaved RGB),
+// rows top first, written through the library's WritePngFile.
 void WritePngAtomic(const std::string& path,
                     int width,
                     int height,
                     int channels,
                     const std::vector<uint8_t>& data);
-
-// COLMAP's mvs::Mat<float> format ("W&H&D&" then little-endian float32,
-// channel-planar), as read by DepthMap/NormalMap/Mat::Read.
-void WriteMatAtomic(const std::string& path,
-                    int width,
-                    int height,
-                    int depth,
-                    const std::vector<float>& data);
-
-// The NPY 1.0 header for a C-order little-endian float32 array of `shape`
-// (rows, cols), padded to a multiple of 64 bytes as numpy writes it.
-std::string NpyHeaderFloat32(int rows, int cols);
-
-void WriteNpyAtomic(const std::string& path,
-                    int rows,
-                    int cols,
-                    const std::vector<float>& data);
 
 // cameras.bin, images.bin, points3D.bin in `sparse_dir` (created if
 // missing).

@@ -239,17 +239,6 @@ Grid<float> ReadPng16(const std::string& path) {
   return map;
 }
 
-std::string NpyHeader(const Grid<float>& map) {
-  std::string header = "{'descr': '<f4', 'fortran_order': False, 'shape': (" +
-                       std::to_string(map.height) + ", " +
-                       std::to_string(map.width) + "), }";
-  // The magic, version and length (10 bytes) plus the header end on a
-  // multiple of 64 bytes, with a final newline, as NumPy writes it.
-  while ((10 + header.size() + 1) % 64 != 0) header += ' ';
-  header += '\n';
-  return header;
-}
-
 }  // namespace
 
 Grid<float> ReadScalarMap(const std::string& path) {
@@ -279,19 +268,6 @@ Grid<float> ReadScalarMap(const std::string& path) {
         << "). Replace NaN/inf values (e.g. by 0 in a depth map) and retry.";
   }
   return map;
-}
-
-void WriteNpy(const std::string& path, const Grid<float>& map) {
-  const std::string header = NpyHeader(map);
-  std::string bytes("\x93NUMPY\x01\x00", 8);
-  const uint16_t len = NativeToLittleEndian(static_cast<uint16_t>(header.size()));
-  bytes.append(reinterpret_cast<const char*>(&len), 2);
-  bytes += header;
-  for (const float value : map.data) {
-    const float le = NativeToLittleEndian(value);
-    bytes.append(reinterpret_cast<const char*>(&le), 4);
-  }
-  WriteFileAtomically(path, bytes);
 }
 
 void WritePfm(const std::string& path, const Grid<float>& map) {

@@ -27,8 +27,8 @@ namespace dvp {
 // corrupt, or holds a NaN or infinite value.
 Grid<float> ReadScalarMap(const std::string& path);
 
-// Writers for the same formats (tests, tools). All write atomically.
-void WriteNpy(const std::string& path, const Grid<float>& map);
+// Writers for the same formats (tests, tools). All write atomically; .npy's
+// is util/npy_file.h's.
 void WritePfm(const std::string& path, const Grid<float>& map);
 void WritePng16(const std::string& path, const Grid<uint16_t>& map);
 

@@ -5,6 +5,7 @@
 #include "colmap/mvs/dvp/priors/prior_io.h"
 #include "colmap/mvs/dvp/priors/test_scenes.h"
 #include "colmap/mvs/dvp/util/test_support.h"
+#include "colmap/mvs/dvp/util/npy_file.h"
 #include "colmap/mvs/dvp/util/process_lock.h"
 #include "colmap/scene/reconstruction.h"
 

@@ -3,6 +3,7 @@
 
 #include "colmap/mvs/dvp/priors/mono_depth.h"
 #include "colmap/mvs/dvp/priors/prior_io.h"
+#include "colmap/mvs/dvp/util/npy_file.h"
 #include "colmap/scene/reconstruction.h"
 #include "colmap/util/logging.h"
 

@@ -1,5 +1,5 @@
 # File helpers shared by the priors, the stereo controller and the benchmark's
-# evaluator: checked atomic writes, the Mat and PNG writers built on them,
+# evaluator: checked atomic writes, the Mat, NPY and PNG writers built on them,
 # the checks of a depth map's values and of image names, the per-workspace
 # process lock, the commands' exit on SIGTERM and SIGINT, the shard
 # selection of sharded runs, the checked sparse-model reader (the compact,
@@ -10,6 +10,7 @@ add_library(colmap_dvp_util STATIC
   option_spec.h shared_options.h shared_options.inc
   atomic_file.h atomic_file.cc
   mat_file.h mat_file.cc
+  npy_file.h npy_file.cc
   depth_values.h depth_values.cc
   image_name.h image_name.cc
   interrupt.h interrupt.cc
@@ -29,7 +30,7 @@ if(DVP_TESTS_ENABLED)
   target_include_directories(colmap_dvp_util_testing PUBLIC "${PROJECT_SOURCE_DIR}/src")
   target_link_libraries(colmap_dvp_util_testing PUBLIC GTest::gtest)
   dvp_add_test(dvp_util_test
-    SRCS atomic_file_test.cc mat_file_test.cc depth_values_test.cc image_name_test.cc
+    SRCS atomic_file_test.cc mat_file_test.cc npy_file_test.cc depth_values_test.cc image_name_test.cc
          interrupt_test.cc process_lock_test.cc sparse_model_test.cc
          compact_sparse_model_test.cc gray_image_test.cc shard_selection_test.cc
          option_spec_test.cc

@@ -38,6 +38,22 @@ TEST(MatFile, WritesTheBytesOfColmapsMatAndReadsThemBack) {
   EXPECT_EQ(back.data, mat.data);
 }
 
+// What dvp_make_scene's ground truth relies on (the test came with its
+// writer from benchmark/generator): COLMAP reads the maps channel-planar.
+TEST(MatFile, ColmapReadsTheMapChannelPlanar) {
+  FloatMat mat{4, 3, 3, {}};
+  for (int i = 0; i < 36; ++i) mat.data.push_back(0.25f * i);
+  const std::string path = NewFile("n.bin");
+  WriteMatFile(path, mat);
+  EXPECT_EQ(testing::FileBytes(path).substr(0, 6), "4&3&3&");
+  Mat<float> colmaps;
+  colmaps.Read(path);
+  ASSERT_EQ(colmaps.GetWidth(), 4u);
+  ASSERT_EQ(colmaps.GetHeight(), 3u);
+  ASSERT_EQ(colmaps.GetDepth(), 3u);
+  EXPECT_EQ(colmaps.Get(1, 3, 2), mat.data[2 * 12 + 1 * 4 + 3]);  // slice 2, row 1, col 3
+}
+
 TEST(MatFile, TruncatedPaddedAndHeaderlessFilesAreNamed) {
   const std::string path = NewFile("bad.bin");
   for (const std::string& contents :

@@ -13,6 +13,10 @@ const char* MapTypeName(MapType type) {
   return type == MapType::kGeometric ? "geometric" : "photometric";
 }
 
+std::string MapFileName(const std::string& image_name, const std::string& type_name) {
+  return image_name + "." + type_name + ".bin";
+}
+
 WorkspacePaths::WorkspacePaths(std::string root) : root_(std::move(root)) {}
 
 std::string WorkspacePaths::ImagesDir() const { return JoinPaths(root_, "images"); }
@@ -36,11 +40,11 @@ std::string WorkspacePaths::NormalMapsDir() const {
 }
 
 std::string WorkspacePaths::DepthMapPath(const std::string& image_name, MapType type) const {
-  return JoinPaths(DepthMapsDir(), image_name + "." + MapTypeName(type) + ".bin");
+  return JoinPaths(DepthMapsDir(), MapFileName(image_name, MapTypeName(type)));
 }
 
 std::string WorkspacePaths::NormalMapPath(const std::string& image_name, MapType type) const {
-  return JoinPaths(NormalMapsDir(), image_name + "." + MapTypeName(type) + ".bin");
+  return JoinPaths(NormalMapsDir(), MapFileName(image_name, MapTypeName(type)));
 }
 
 std::string WorkspacePaths::PriorsDir() const { return JoinPaths(StereoDir(), "dvp_priors"); }

@@ -15,6 +15,8 @@ namespace dvp {
 // The two kinds of maps, named as COLMAP names them in its file names.
 enum class MapType { kPhotometric, kGeometric };
 const char* MapTypeName(MapType type);
+// <image name>.<type name>.bin, COLMAP's file name of a map.
+std::string MapFileName(const std::string& image_name, const std::string& type_name);
 
 class WorkspacePaths {
  public:
