@@ -46,5 +46,5 @@ if(DVP_TESTS_ENABLED)
       test_scene.h
       textureless_points_test.cc
       view_consistency_test.cc
-    LINK_LIBS dvp_eval)
+    LINK_LIBS dvp_eval colmap_dvp_util_testing)
 endif()

@@ -9,6 +9,7 @@
 #include "test_scene.h"
 #include "workspace_paths.h"
 
+#include "colmap/mvs/dvp/util/test_support.h"
 #include "colmap/scene/reconstruction.h"
 #include "colmap/sensor/bitmap.h"
 
@@ -105,11 +106,10 @@ class EvaluatorTest : public ::testing::Test {
  protected:
   void SetUp() override {
     // One folder per test: ctest runs the tests of this file in parallel.
-    root_ = (fs::path(::testing::TempDir()) /
-             (std::string("dvp_evaluator_test_") +
-              ::testing::UnitTest::GetInstance()->current_test_info()->name()))
+    root_ = mvs::dvp::testing::NewTestDir(
+                std::string("evaluator_") +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name())
                 .string();
-    fs::remove_all(root_);
     scene_ = JoinPaths(root_, "scene");
     WriteScene(scene_);
   }

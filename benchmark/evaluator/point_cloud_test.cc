@@ -6,15 +6,15 @@
 
 #include <gtest/gtest.h>
 
+#include "colmap/mvs/dvp/util/test_support.h"
+
 namespace colmap {
 namespace dvp_eval {
 namespace {
 
+// A path in a fresh folder of its own.
 std::string TestPath(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::path(::testing::TempDir()) / "dvp_point_cloud_test";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
+  return (mvs::dvp::testing::NewTestDir("point_cloud_" + name) / name).string();
 }
 
 PointCloud MakeCloud(const bool with_normals) {

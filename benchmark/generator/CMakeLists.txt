@@ -39,5 +39,5 @@ if(DVP_TESTS_ENABLED)
     SRCS generator_test.cc material_test.cc primitives_test.cc
          workspace_io_test.cc
          scene_options_test.cc suite_scenes_test.cc
-    LINK_LIBS dvp_scene_generator)
+    LINK_LIBS dvp_scene_generator colmap_dvp_util_testing)
 endif()

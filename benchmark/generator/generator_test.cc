@@ -5,6 +5,7 @@
 #include "benchmark/generator/scene_generator.h"
 #include "benchmark/generator/workspace_io.h"
 #include "colmap/mvs/dvp/util/npy_file.h"
+#include "colmap/mvs/dvp/util/test_support.h"
 #include "colmap/mvs/mat.h"
 #include "colmap/scene/reconstruction.h"
 #include "colmap/sensor/bitmap.h"
@@ -15,8 +16,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <map>
 #include <memory>
 #include <set>
@@ -24,7 +23,6 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 namespace colmap {
 namespace dvp_bench {
@@ -35,11 +33,7 @@ namespace fs = std::filesystem;
 constexpr uint64_t kSeed = 3;
 
 std::string TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("dvp_generator_test_" + std::to_string(::getpid()) +
-                        "_" + name);
-  fs::remove_all(dir);
-  return dir.string();
+  return mvs::dvp::testing::NewTestDir("generator_" + name).string();
 }
 
 SceneOptions TinyOptions(const uint64_t seed, const std::string& dir) {
@@ -52,8 +46,7 @@ SceneOptions TinyOptions(const uint64_t seed, const std::string& dir) {
 }
 
 std::string ReadAll(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(file), {});
+  return mvs::dvp::testing::FileBytes(path);
 }
 
 // Relative path -> contents of every file below `root`.

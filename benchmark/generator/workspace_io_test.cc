@@ -1,29 +1,19 @@
 // Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 #include "benchmark/generator/workspace_io.h"
 
+#include "colmap/mvs/dvp/util/test_support.h"
 #include "colmap/sensor/bitmap.h"
 
-#include <filesystem>
 #include <string>
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 namespace colmap {
 namespace dvp_bench {
 namespace {
 
-std::string TestDir(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() /
-      ("dvp_generator_io_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
-
 TEST(WorkspaceIo, PngRoundTripsThroughBitmap) {
-  const std::string dir = TestDir("png");
+  const std::string dir = mvs::dvp::testing::NewTestDir("generator_io_png").string();
   const std::string path = dir + "/i.png";
   std::vector<uint8_t> rgb(5 * 4 * 3);
   for (size_t i = 0; i < rgb.size(); ++i) {
