@@ -246,6 +246,19 @@ TEST_F(EvaluatorTest, ComposesMethodsSideBySide) {
   EXPECT_THROW(ComposeSideBySide(options), std::exception);
 }
 
+// A method's map cut short (a full disk, a killed writer) is named, not
+// evaluated on what COLMAP's Mat::Read would make of it.
+TEST_F(EvaluatorTest, ATruncatedOrPaddedMapIsNamed) {
+  const std::string path = EstimatedDepthPath(JoinPaths(root_, "ws"), "view.png", "geometric");
+  WriteMap(PlaneDepth(), path);
+  ASSERT_TRUE(ReadFloatMapIfExists(path).has_value());
+  fs::resize_file(path, fs::file_size(path) - 4);
+  mvs::dvp::testing::ExpectThrowNaming([&] { ReadFloatMapIfExists(path); }, path);
+  fs::resize_file(path, fs::file_size(path) + 8);
+  mvs::dvp::testing::ExpectThrowNaming([&] { ReadFloatMapIfExists(path); },
+                                       "truncated or padded");
+}
+
 }  // namespace
 }  // namespace dvp_eval
 }  // namespace colmap

@@ -1,6 +1,7 @@
 // Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 #include "scene_io.h"
 
+#include "colmap/mvs/dvp/util/mat_file.h"
 #include "colmap/mvs/dvp/util/sparse_model.h"
 #include "colmap/scene/reconstruction.h"
 #include "colmap/sensor/bitmap.h"
@@ -202,17 +203,10 @@ std::vector<std::vector<int>> SelectNeighbors(
 }
 
 FloatMap ReadFloatMap(const std::string& path) {
-  FloatMap map;
-  map.Read(path);
-  // Mat::Read does not notice a short file; the size must match exactly.
-  const std::string header = std::to_string(map.GetWidth()) + "&" +
-                             std::to_string(map.GetHeight()) + "&" +
-                             std::to_string(map.GetDepth()) + "&";
-  const size_t expected =
-      header.size() + map.GetWidth() * map.GetHeight() * map.GetDepth() * 4;
-  THROW_CHECK_EQ(GetFileSize(path), expected)
-      << path << ": size does not match its header " << header
-      << "; the map is truncated or not a COLMAP depth/normal map.";
+  // The library's strict reader: Mat::Read does not notice a short file.
+  const mvs::dvp::FloatMat mat = mvs::dvp::ReadMatFile(path, "depth/normal map");
+  FloatMap map(mat.width, mat.height, mat.depth);
+  std::copy(mat.data.begin(), mat.data.end(), map.GetPtr());
   return map;
 }
 

@@ -77,7 +77,9 @@ std::vector<std::vector<int>> SelectNeighbors(
     const std::string& patch_match_cfg_path,
     int num_neighbors);
 
-// COLMAP Mat files (`W&H&D&` then float32 LE); nullopt if `path` is absent.
+// COLMAP Mat files (`W&H&D&` then float32 LE), read by colmap_dvp_util's
+// strict ReadMatFile (a truncated or padded file throws naming it); nullopt
+// if `path` is absent.
 std::optional<FloatMap> ReadFloatMapIfExists(const std::string& path);
 FloatMap ReadFloatMap(const std::string& path);
 
