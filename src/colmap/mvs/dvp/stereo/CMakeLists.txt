@@ -28,6 +28,10 @@ target_link_libraries(colmap_dvp_stereo PUBLIC
   colmap_sensor colmap_util)
 
 if(DVP_TESTS_ENABLED)
+  # The three-view workspace of the tests that read a workspace.
+  add_library(colmap_dvp_stereo_testing STATIC test_workspace.h test_workspace.cc)
+  target_link_libraries(colmap_dvp_stereo_testing PUBLIC
+    colmap_dvp_stereo colmap_scene colmap_dvp_util_testing GTest::gtest)
   dvp_add_test(dvp_stereo_work_queue_test
     SRCS work_queue_test.cc bounded_cache_test.cc problem_order_test.cc depth_range_test.cc
          schedule_test.cc
@@ -43,5 +47,5 @@ if(DVP_TESTS_ENABLED)
     LINK_LIBS colmap_dvp_stereo colmap_scene colmap_dvp_util_testing)
   dvp_add_test(dvp_patch_match_test
     SRCS patch_match_controller_test.cc
-    LINK_LIBS colmap_dvp_stereo colmap_scene colmap_dvp_util_testing)
+    LINK_LIBS colmap_dvp_stereo_testing)
 endif()

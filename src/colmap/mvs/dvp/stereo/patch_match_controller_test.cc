@@ -16,7 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "colmap/mvs/dvp/kernel/backend.h"
-#include "colmap/mvs/dvp/kernel/test_scene.h"
+#include "colmap/mvs/dvp/stereo/test_workspace.h"
 #include "colmap/mvs/dvp/util/process_lock.h"
 #include "colmap/mvs/dvp/util/test_support.h"
 #include "colmap/mvs/mat.h"
@@ -29,49 +29,12 @@ namespace dvp {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr int kW = 96, kH = 72;
-// The three views' camera centres (x; y = z = 0) in the first one's frame.
-constexpr float kCameraX[3] = {0.0f, 0.2f, -0.2f};
+constexpr int kW = testing::kViewWidth, kH = testing::kViewHeight;
 
 class DvpPatchMatchTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = testing::NewTestDir(std::string("patch_match_") +
-                                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(root_ / "images");
-    fs::create_directories(root_ / "sparse");
-    fs::create_directories(root_ / "stereo");
-    const Intrinsics K = testing::TestIntrinsics(kW, kH);
-    testing::TexturedPlane plane;  // z = 2 in the first camera's frame
-    Reconstruction rec;
-    Camera camera = Camera::CreateFromModelName(1, "PINHOLE", K.fx, kW, kH);
-    camera.params = {K.fx, K.fy, K.cx, K.cy};
-    rec.AddCamera(camera);
-    std::ofstream cfg(root_ / "stereo" / "patch-match.cfg");
-    for (int i = 0; i < 3; ++i) {
-      const Rigid cam = testing::TranslatedCamera(MakeVec3(kCameraX[i], 0, 0));
-      const HostImage img = testing::RenderPlane(plane, K, cam, kW, kH);
-      Bitmap bitmap;
-      bitmap.Allocate(kW, kH, /*as_rgb=*/false);
-      for (int y = 0; y < kH; ++y)
-        for (int x = 0; x < kW; ++x) {
-          const uint8_t v = static_cast<uint8_t>(std::lround(255.0f * img.data[y * kW + x]));
-          bitmap.SetPixel(x, y, BitmapColor<uint8_t>(v));
-        }
-      const std::string name = "view" + std::to_string(i) + ".png";
-      ASSERT_TRUE(bitmap.Write((root_ / "images" / name).string()));
-      colmap::Image image;  // the sparse model's, not mvs::Image
-      image.SetImageId(i + 1);
-      image.SetCameraId(1);
-      image.SetName(name);
-      image.CamFromWorld().translation = Eigen::Vector3d(cam.t.x, cam.t.y, cam.t.z);
-      rec.AddImage(image);
-      rec.RegisterImage(i + 1);
-      cfg << name << "\n__all__\n";
-    }
-    cfg.close();
-    rec_ = rec;
-    WriteSparseModel(2.0);
+    root_ = testing::NewThreeViewWorkspace(&rec_);
     options_.backend = "cpu";
     options_.kernel.num_iterations = 2;
     options_.num_geom_passes = 1;
@@ -79,30 +42,8 @@ class DvpPatchMatchTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(root_); }
 
-  // The sparse model with its points at depth points_z, seen by all three
-  // views: COLMAP's depth ranges come from them (the plane is at z = 2).
-  void WriteSparseModel(double points_z) {
-    Reconstruction rec = rec_;
-    const Intrinsics K = testing::TestIntrinsics(kW, kH);
-    std::vector<std::vector<Eigen::Vector2d>> points2D(3);
-    std::vector<Eigen::Vector3d> xyz;
-    for (float px : {-0.3f, 0.0f, 0.3f}) {
-      for (float py : {-0.2f, 0.2f}) xyz.emplace_back(px, py, points_z);
-    }
-    for (int i = 0; i < 3; ++i) {
-      for (const auto& X : xyz) {
-        points2D[i].emplace_back(K.fx * (X.x() - kCameraX[i]) / X.z() + K.cx,
-                                 K.fy * X.y() / X.z() + K.cy);
-      }
-      rec.Image(i + 1).SetPoints2D(points2D[i]);
-    }
-    for (size_t k = 0; k < xyz.size(); ++k) {
-      Track track;
-      for (int i = 0; i < 3; ++i) track.AddElement(i + 1, k);
-      rec.AddPoint3D(xyz[k], track);
-    }
-    rec.WriteBinary((root_ / "sparse").string());
-  }
+  // The sparse model with its points at depth points_z (the plane is at z = 2).
+  void WriteSparseModel(double points_z) { testing::WriteSparseModel(rec_, points_z, root_); }
 
   std::string Map(const std::string& kind, const std::string& name, const char* type) const {
     return (root_ / "stereo" / kind / (name + "." + type + ".bin")).string();
