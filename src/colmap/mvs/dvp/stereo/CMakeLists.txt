@@ -19,6 +19,7 @@ add_library(colmap_dvp_stereo STATIC
   area_planes.h area_planes.cc
   prior_planes.h prior_planes.cc
   schedule.h schedule.cc
+  stereo_run.h stereo_run.cc
   pass_problem_builder.h pass_problem_builder.cc
   patch_match_controller.h patch_match_controller.cc sharded_pass.cc)
 target_include_directories(colmap_dvp_stereo PUBLIC "${PROJECT_SOURCE_DIR}/src")
@@ -34,7 +35,7 @@ if(DVP_TESTS_ENABLED)
     colmap_dvp_stereo colmap_scene colmap_dvp_util_testing GTest::gtest)
   dvp_add_test(dvp_stereo_work_queue_test
     SRCS work_queue_test.cc bounded_cache_test.cc problem_order_test.cc depth_range_test.cc
-         schedule_test.cc
+         schedule_test.cc stereo_run_test.cc
     LINK_LIBS colmap_dvp_stereo)
   dvp_add_test(dvp_patch_match_options_test
     SRCS patch_match_options_test.cc run_settings_test.cc pass_checkpoint_test.cc

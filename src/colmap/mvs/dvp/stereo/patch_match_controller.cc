@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iostream>
 #include <stdexcept>
 #include <utility>
 
@@ -82,6 +83,22 @@ std::string DeviceFaultAdvice(DeviceFault fault, int width, int height, size_t n
   return "";
 }
 
+// The kernel keeps anchor positions in int16 (kernel/pass_context.h); a
+// wider reference would wrap them into other pixels. Before any work, from
+// the model's working sizes.
+void CheckReferenceSize(const DvpWorkspace& workspace, int image_idx) {
+  const Image& image = workspace.GetModel().GetImage(image_idx);
+  if (std::max(image.GetWidth(), image.GetHeight()) <= static_cast<size_t>(kMaxAnchorCoordinate)) {
+    return;
+  }
+  throw std::runtime_error(StringPrintf(
+      "Image %s is %dx%d at its working size, but a reference image's sides may be at most %d "
+      "pixels (the kernel keeps anchor positions in 16 bits). Pass "
+      "--DvpPatchMatchStereo.max_image_size %d (or less).",
+      workspace.ImageName(image_idx).c_str(), static_cast<int>(image.GetWidth()),
+      static_cast<int>(image.GetHeight()), kMaxAnchorCoordinate, kMaxAnchorCoordinate));
+}
+
 }  // namespace
 
 HostImage DvpPatchMatchController::DepthImage(const std::vector<Plane>& planes, int width,
@@ -103,8 +120,9 @@ DvpPatchMatchController::DvpPatchMatchController(const DvpPatchMatchOptions& opt
       workspace_path_(std::move(workspace_path)),
       workspace_format_(std::move(workspace_format)),
       config_path_(std::move(config_path)),
-      make_backends_(std::move(make_backends)),
-      output_type_(options.geom_consistency ? MapType::kGeometric : MapType::kPhotometric) {}
+      make_backends_(std::move(make_backends)) {
+  run_.output_type = options.geom_consistency ? MapType::kGeometric : MapType::kPhotometric;
+}
 
 DvpRunSummary DvpPatchMatchController::Run() {
   const auto start = std::chrono::steady_clock::now();
@@ -114,10 +132,14 @@ DvpRunSummary DvpPatchMatchController::Run() {
   ReadProblems();
   // A run of one pass checks the final maps only where it needs them (sharded_pass.cc).
   if (options_.pass < 0 && !options_.list_passes) FindFinishedProblems();
-  FindInvolvedImages();
+  run_.images = ImagesOf(run_.problems);
   ChooseNumScales();
-  schedule_ = MakeSchedule(num_scales_, options_.geom_consistency, options_.num_geom_passes);
-  if (options_.list_passes) return PrintSchedule();
+  run_.schedule = MakeSchedule(run_.num_scales, options_.geom_consistency,
+                               options_.num_geom_passes);
+  if (options_.list_passes) {
+    ListPasses(run_, std::cout);
+    return summary_;
+  }
   checkpoints_ = std::make_unique<PassCheckpoints>(workspace_->ResumeDir());
   if (options_.pass >= 0) return RunOnePass(start);
   if (summary_.num_skipped == summary_.num_problems &&
@@ -132,8 +154,8 @@ DvpRunSummary DvpPatchMatchController::Run() {
   CreateWorkers();
   ReadViews();
   PlanResume();
-  LOG(INFO) << "dvp_patch_match_stereo: " << problems_.size() << " problems ("
-            << summary_.num_skipped << " already done), " << num_scales_
+  LOG(INFO) << "dvp_patch_match_stereo: " << run_.problems.size() << " problems ("
+            << summary_.num_skipped << " already done), " << run_.num_scales
             << " scale(s), backend " << summary_.backend;
   RunSchedule();
   VerifyOutputs();
@@ -144,7 +166,7 @@ DvpRunSummary DvpPatchMatchController::Run() {
       "dvp_patch_match_stereo finished %d problems in %.1f s (%d image reads for %zu images: "
       "more mean that cache_size is smaller than the images a pass reads)",
       summary_.num_problems - summary_.num_skipped, summary_.seconds, summary_.num_image_loads,
-      involved_.size());
+      run_.images.size());
   return summary_;
 }
 
@@ -155,59 +177,44 @@ void DvpPatchMatchController::ReadWorkspace() {
 }
 
 void DvpPatchMatchController::ReadProblems() {
-  problems_ = workspace_->ReadProblems(kMinTriangulationAngleDeg);
-  problems_.erase(std::remove_if(problems_.begin(), problems_.end(),
-                                 [&](const StereoProblem& p) {
-                                   if (!p.src_image_idxs.empty()) return false;
-                                   LOG(WARNING) << "Ignoring " << workspace_->ImageName(p.ref_image_idx)
-                                                << ": it has no source images.";
-                                   return true;
-                                 }),
-                  problems_.end());
-  for (auto& p : problems_) {
+  std::vector<StereoProblem>& problems = run_.problems;
+  problems = workspace_->ReadProblems(kMinTriangulationAngleDeg);
+  const auto without_sources = [&](const StereoProblem& p) {
+    if (!p.src_image_idxs.empty()) return false;
+    LOG(WARNING) << "Ignoring " << workspace_->ImageName(p.ref_image_idx)
+                 << ": it has no source images.";
+    return true;
+  };
+  problems.erase(std::remove_if(problems.begin(), problems.end(), without_sources),
+                 problems.end());
+  for (auto& p : problems) {
     if (p.src_image_idxs.size() > static_cast<size_t>(kMaxSourceViews)) {
       LOG(WARNING) << workspace_->ImageName(p.ref_image_idx) << ": using the first "
                    << kMaxSourceViews << " of " << p.src_image_idxs.size() << " source images.";
       p.src_image_idxs.resize(kMaxSourceViews);
     }
   }
-  if (problems_.empty()) {
+  if (problems.empty()) {
     throw std::runtime_error(workspace_->ConfigPath() + " defines no usable problems.");
   }
-  for (const StereoProblem& p : problems_) CheckReferenceSize(p.ref_image_idx);
-  selected_.assign(problems_.size(), true);
-  order_ = CacheFriendlyOrder(problems_);
-}
-
-// The kernel keeps anchor positions in int16 (kernel/pass_context.h); a
-// wider reference would wrap them into other pixels. Before any work, from
-// the model's working sizes.
-void DvpPatchMatchController::CheckReferenceSize(int image_idx) const {
-  const Image& image = workspace_->GetModel().GetImage(image_idx);
-  if (std::max(image.GetWidth(), image.GetHeight()) <= static_cast<size_t>(kMaxAnchorCoordinate)) {
-    return;
-  }
-  throw std::runtime_error(StringPrintf(
-      "Image %s is %dx%d at its working size, but a reference image's sides may be at most %d "
-      "pixels (the kernel keeps anchor positions in 16 bits). Pass "
-      "--DvpPatchMatchStereo.max_image_size %d (or less).",
-      workspace_->ImageName(image_idx).c_str(), static_cast<int>(image.GetWidth()),
-      static_cast<int>(image.GetHeight()), kMaxAnchorCoordinate, kMaxAnchorCoordinate));
+  for (const StereoProblem& p : problems) CheckReferenceSize(*workspace_, p.ref_image_idx);
+  selected_.assign(problems.size(), true);
+  run_.order = CacheFriendlyOrder(problems);
 }
 
 // A final map that exists but fails the check is named and recomputed.
 void DvpPatchMatchController::FindFinishedProblems() {
-  summary_.num_problems = static_cast<int>(problems_.size());
-  finished_.assign(problems_.size(), false);
-  for (size_t i = 0; i < problems_.size(); ++i) {
+  summary_.num_problems = static_cast<int>(run_.problems.size());
+  finished_.assign(run_.problems.size(), false);
+  for (size_t i = 0; i < run_.problems.size(); ++i) {
     if (options_.overwrite) continue;
-    const int r = problems_[i].ref_image_idx;
-    const std::string why = workspace_->CheckMaps(r, output_type_);
+    const int r = run_.problems[i].ref_image_idx;
+    const std::string why = workspace_->CheckMaps(r, run_.output_type);
     finished_[i] = why.empty();
     if (finished_[i]) {
       ++summary_.num_skipped;
-    } else if (ExistsFile(workspace_->DepthMapPath(r, output_type_)) ||
-               ExistsFile(workspace_->NormalMapPath(r, output_type_))) {
+    } else if (ExistsFile(workspace_->DepthMapPath(r, run_.output_type)) ||
+               ExistsFile(workspace_->NormalMapPath(r, run_.output_type))) {
       LOG(WARNING) << why << "; recomputing " << workspace_->ImageName(r) << ".";
     }
   }
@@ -222,24 +229,14 @@ void DvpPatchMatchController::CreateWorkers() {
   }
 }
 
-void DvpPatchMatchController::FindInvolvedImages() {
-  involved_.clear();
-  for (const auto& p : problems_) {
-    involved_.push_back(p.ref_image_idx);
-    involved_.insert(involved_.end(), p.src_image_idxs.begin(), p.src_image_idxs.end());
-  }
-  std::sort(involved_.begin(), involved_.end());
-  involved_.erase(std::unique(involved_.begin(), involved_.end()), involved_.end());
-}
-
 void DvpPatchMatchController::ChooseNumScales() {
   int max_side = 0;
-  for (int idx : involved_) {
+  for (int idx : run_.images) {
     const Image& image = workspace_->GetModel().GetImage(idx);
     max_side = std::max<int>(max_side, std::max(image.GetWidth(), image.GetHeight()));
   }
-  num_scales_ = NumScalesFor(options_.num_scales, max_side, options_.coarsest_max_size);
-  summary_.num_scales = num_scales_;
+  run_.num_scales = NumScalesFor(options_.num_scales, max_side, options_.coarsest_max_size);
+  summary_.num_scales = run_.num_scales;
 }
 
 // Once, before anything reads the settings (fingerprints, passes). A
@@ -247,8 +244,8 @@ void DvpPatchMatchController::ChooseNumScales() {
 // the defaults read them, and a drop-in run before dvp_prior_extractor
 // must still work.
 void DvpPatchMatchController::ResolveSettings() {
-  settings_ = ResolveRunSettings(options_, workspace_->HasPriors());
-  if (!settings_.runs_without_priors) return;
+  run_.settings = ResolveRunSettings(options_, workspace_->HasPriors());
+  if (!run_.settings.runs_without_priors) return;
   LOG(WARNING) << "No priors in " << workspace_->PriorsDir()
                << ": running without the depth-edge aligned prior, the initialisation "
                   "from the coarse depth and the planar prior (run colmap "
@@ -257,15 +254,15 @@ void DvpPatchMatchController::ResolveSettings() {
 
 std::string DvpPatchMatchController::Fingerprint() const {
   std::vector<std::string> problems;
-  for (const StereoProblem& p : problems_) {
+  for (const StereoProblem& p : run_.problems) {
     std::string line = workspace_->ImageName(p.ref_image_idx) + ":";
     for (int src : p.src_image_idxs) line += " " + workspace_->ImageName(src);
     problems.push_back(line);
   }
-  const bool priors = settings_.reads_labels || settings_.reads_prior_depth;
-  return RunFingerprint(settings_.kernel, num_scales_, options_.geom_consistency,
+  const bool priors = run_.settings.reads_labels || run_.settings.reads_prior_depth;
+  return RunFingerprint(run_.settings.kernel, run_.num_scales, options_.geom_consistency,
                         options_.num_geom_passes, options_.max_image_size,
-                        settings_.init_from_prior_depth, priors ? workspace_->PriorsDir() : "",
+                        run_.settings.init_from_prior_depth, priors ? workspace_->PriorsDir() : "",
                         problems);
 }
 
@@ -279,7 +276,7 @@ void DvpPatchMatchController::PlanResume() {
   if (!options_.overwrite && manifest.rfind(fingerprint, 0) == 0) {
     ReadDoneBeforeFrom(manifest);
     bool intact = true;
-    for (size_t i = 0; i < problems_.size(); ++i) {
+    for (size_t i = 0; i < run_.problems.size(); ++i) {
       intact = intact && (!done_before_[i] || finished_[i]);
     }
     first_pass_ = LastCompletePass() + 1;
@@ -287,7 +284,7 @@ void DvpPatchMatchController::PlanResume() {
     if (intact && (first_pass_ == 0 || StatesOfPassAreIntact(first_pass_ - 1))) {
       summary_.resumed_from_pass = first_pass_;
       LOG(INFO) << "Resuming an interrupted run at pass " << first_pass_ << " of "
-                << schedule_.size() << " from the states in " << checkpoints_->Dir() << ".";
+                << run_.schedule.size() << " from the states in " << checkpoints_->Dir() << ".";
       return;
     }
     LOG(WARNING) << "The pass states in " << checkpoints_->Dir()
@@ -302,8 +299,8 @@ void DvpPatchMatchController::ForgetMapsOfOtherRun(const std::string& manifest) 
   LOG(WARNING) << "The pass states in " << checkpoints_->Dir()
                << " are of a run with other options or problems; starting over.";
   // What that run finished is of its options: only what it found done stays.
-  for (size_t i = 0; i < problems_.size(); ++i) {
-    const std::string name = workspace_->ImageName(problems_[i].ref_image_idx);
+  for (size_t i = 0; i < run_.problems.size(); ++i) {
+    const std::string name = workspace_->ImageName(run_.problems[i].ref_image_idx);
     if (!finished_[i] || ListedDoneBefore(manifest, name)) continue;
     LOG(WARNING) << "The maps of " << name << " are from that interrupted run; recomputing them.";
     finished_[i] = false;
@@ -317,28 +314,30 @@ void DvpPatchMatchController::StartOver() {
   done_before_ = finished_;
   checkpoints_->RemoveAll();
   std::string record = Fingerprint();
-  for (size_t i = 0; i < problems_.size(); ++i) {
-    if (done_before_[i]) record += DoneBeforeLine(workspace_->ImageName(problems_[i].ref_image_idx));
+  for (size_t i = 0; i < run_.problems.size(); ++i) {
+    const std::string& name = workspace_->ImageName(run_.problems[i].ref_image_idx);
+    if (done_before_[i]) record += DoneBeforeLine(name);
   }
   checkpoints_->WriteManifest(record);
 }
 
 void DvpPatchMatchController::ReadDoneBeforeFrom(const std::string& manifest) {
-  done_before_.assign(problems_.size(), false);
-  for (size_t i = 0; i < problems_.size(); ++i) {
-    done_before_[i] = ListedDoneBefore(manifest, workspace_->ImageName(problems_[i].ref_image_idx));
+  done_before_.assign(run_.problems.size(), false);
+  for (size_t i = 0; i < run_.problems.size(); ++i) {
+    const std::string& name = workspace_->ImageName(run_.problems[i].ref_image_idx);
+    done_before_[i] = ListedDoneBefore(manifest, name);
   }
 }
 
 // The last pass that every problem of the run finished, or -1.
 int DvpPatchMatchController::LastCompletePass() const {
   int last = -1;
-  for (const Pass& pass : schedule_) {
+  for (const Pass& pass : run_.schedule) {
     bool complete = true;
-    for (size_t i = 0; i < problems_.size() && complete; ++i) {
+    for (size_t i = 0; i < run_.problems.size() && complete; ++i) {
       complete = done_before_[i] ||
                  ExistsFile(checkpoints_->StatePath(
-                     workspace_->ImageName(problems_[i].ref_image_idx), pass.index));
+                     workspace_->ImageName(run_.problems[i].ref_image_idx), pass.index));
     }
     if (complete) last = pass.index;
   }
@@ -347,11 +346,12 @@ int DvpPatchMatchController::LastCompletePass() const {
 
 // Whether the maps that passes before first_pass wrote still pass the check.
 bool DvpPatchMatchController::MapsOfPassesBeforeExist(int first_pass) const {
-  for (const Pass& pass : schedule_) {
+  for (const Pass& pass : run_.schedule) {
     if (pass.index >= first_pass || !pass.write_maps) continue;
-    for (size_t i = 0; i < problems_.size(); ++i) {
+    for (size_t i = 0; i < run_.problems.size(); ++i) {
       if (done_before_[i]) continue;
-      const std::string why = workspace_->CheckMaps(problems_[i].ref_image_idx, MapTypeOf(pass));
+      const int r = run_.problems[i].ref_image_idx;
+      const std::string why = workspace_->CheckMaps(r, MapTypeOf(pass));
       if (!why.empty()) {
         LOG(WARNING) << why << ".";
         return false;
@@ -364,15 +364,15 @@ bool DvpPatchMatchController::MapsOfPassesBeforeExist(int first_pass) const {
 // Whether every run problem's planes after `pass` load, as that pass left them.
 bool DvpPatchMatchController::StatesOfPassAreIntact(int pass) const {
   std::vector<Plane> planes;
-  for (size_t i = 0; i < problems_.size(); ++i) {
-    if (!done_before_[i] && !LoadState(i, schedule_[pass], &planes)) return false;
+  for (size_t i = 0; i < run_.problems.size(); ++i) {
+    if (!done_before_[i] && !LoadState(i, run_.schedule[pass], &planes)) return false;
   }
   return true;
 }
 
 bool DvpPatchMatchController::LoadState(size_t problem_idx, const Pass& pass,
                                         std::vector<Plane>* planes) const {
-  const ViewInfo& ref = views_[problems_[problem_idx].ref_image_idx];
+  const ViewInfo& ref = views_[run_.problems[problem_idx].ref_image_idx];
   const HostImage& size = ref.scales[pass.scale].gray;
   return checkpoints_->Load(ref.name, pass.index, size.width, size.height, planes);
 }
@@ -380,12 +380,13 @@ bool DvpPatchMatchController::LoadState(size_t problem_idx, const Pass& pass,
 // The problem's planes after the pass before `pass`, which it ran.
 std::vector<Plane> DvpPatchMatchController::PlanesBefore(size_t problem_idx,
                                                          const Pass& pass) const {
+  const std::vector<StereoProblem>& problems = run_.problems;
   std::vector<Plane> planes;
-  const Pass& before = schedule_.at(pass.index - 1);
+  const Pass& before = run_.schedule.at(pass.index - 1);
   if (!LoadState(problem_idx, before, &planes)) {
     throw std::runtime_error(
         "The state " +
-        checkpoints_->StatePath(views_[problems_[problem_idx].ref_image_idx].name, before.index) +
+        checkpoints_->StatePath(views_[problems[problem_idx].ref_image_idx].name, before.index) +
         " of the previous pass is missing or damaged (was it removed during the run?); rerun "
         "to start over.");
   }
@@ -397,11 +398,11 @@ std::vector<Plane> DvpPatchMatchController::PlanesBefore(size_t problem_idx,
 void DvpPatchMatchController::ReadViews() {
   const size_t num_images = workspace_->GetModel().NumImages();
   problem_of_image_.assign(num_images, -1);
-  for (size_t i = 0; i < problems_.size(); ++i) {
-    problem_of_image_[problems_[i].ref_image_idx] = static_cast<int>(i);
+  for (size_t i = 0; i < run_.problems.size(); ++i) {
+    problem_of_image_[run_.problems[i].ref_image_idx] = static_cast<int>(i);
   }
   views_.assign(num_images, ViewInfo());
-  for (int idx : involved_) views_[idx] = ReadViewGeometry(*workspace_, idx, num_scales_);
+  for (int idx : run_.images) views_[idx] = ReadViewGeometry(*workspace_, idx, run_.num_scales);
   const double bytes = options_.cache_size * 1024.0 * 1024.0 * 1024.0;
   view_pixels_ = std::make_unique<ViewCache>(
       static_cast<size_t>(kViewCacheShare * bytes),
@@ -411,7 +412,7 @@ void DvpPatchMatchController::ReadViews() {
       [this](const DepthKey& key) { return LoadSourceDepth(key); },
       [](const HostImage& depth) { return depth.data.size() * sizeof(float); });
   builder_ = std::make_unique<PassProblemBuilder>(
-      settings_, workspace_->GetModel().DepthRanges(), num_scales_, view_pixels_.get(),
+      run_.settings, workspace_->GetModel().DepthRanges(), run_.num_scales, view_pixels_.get(),
       source_depths_.get(),
       [this](size_t problem_idx, const Pass& pass) { return PlanesBefore(problem_idx, pass); });
 }
@@ -419,10 +420,10 @@ void DvpPatchMatchController::ReadViews() {
 // An image's pyramid, and the prior's maps when it is a reference and the
 // options use them.
 ViewInfo DvpPatchMatchController::LoadViewPixels(int image_idx) const {
-  ViewInfo v = ReadView(*workspace_, image_idx, num_scales_);
+  ViewInfo v = ReadView(*workspace_, image_idx, run_.num_scales);
   if (problem_of_image_[image_idx] < 0) return v;
-  if (settings_.reads_labels) v.labels = workspace_->ReadLabels(image_idx);
-  if (settings_.reads_prior_depth) v.prior_depth = workspace_->ReadPriorDepth(image_idx);
+  if (run_.settings.reads_labels) v.labels = workspace_->ReadLabels(image_idx);
+  if (run_.settings.reads_prior_depth) v.prior_depth = workspace_->ReadPriorDepth(image_idx);
   return v;
 }
 
@@ -434,26 +435,26 @@ HostImage DvpPatchMatchController::LoadSourceDepth(const DepthKey& key) const {
   const auto [pass_index, image_idx] = key;
   const int problem = problem_of_image_[image_idx];
   if (problem < 0) return HostImage();
-  const HostImage& size = views_[image_idx].scales[schedule_[pass_index].scale].gray;
+  const HostImage& size = views_[image_idx].scales[run_.schedule[pass_index].scale].gray;
   if (done_before_[problem]) {
-    return ResampleNearest(workspace_->ReadDepthMap(image_idx, output_type_), size.width,
+    return ResampleNearest(workspace_->ReadDepthMap(image_idx, run_.output_type), size.width,
                            size.height);
   }
   if (pass_index == 0) return HostImage();
-  const HostImage& before = views_[image_idx].scales[schedule_[pass_index - 1].scale].gray;
+  const HostImage& before = views_[image_idx].scales[run_.schedule[pass_index - 1].scale].gray;
   const HostImage depth =
-      DepthImage(PlanesBefore(problem, schedule_[pass_index]), before.width, before.height);
+      DepthImage(PlanesBefore(problem, run_.schedule[pass_index]), before.width, before.height);
   return depth.width == size.width ? depth : ResampleNearest(depth, size.width, size.height);
 }
 
 void DvpPatchMatchController::RunSchedule() {
-  for (const Pass& pass : schedule_) {
+  for (const Pass& pass : run_.schedule) {
     if (pass.index < first_pass_) continue;
     RunPass(pass);
     source_depths_->EraseIf([&](const DepthKey& key) { return key.first <= pass.index; });
     // Every problem has finished this pass: nothing reads the one before.
-    for (size_t i = 0; i < problems_.size() && pass.index > 0; ++i) {
-      checkpoints_->Remove(workspace_->ImageName(problems_[i].ref_image_idx), pass.index - 1);
+    for (size_t i = 0; i < run_.problems.size() && pass.index > 0; ++i) {
+      checkpoints_->Remove(workspace_->ImageName(run_.problems[i].ref_image_idx), pass.index - 1);
     }
   }
 }
@@ -461,8 +462,8 @@ void DvpPatchMatchController::RunSchedule() {
 // Every problem of a pass reads the states of the pass before, never one of
 // this pass: the order of problems and workers cannot change results.
 void DvpPatchMatchController::RunPass(const Pass& pass) {
-  RunOnWorkers(order_.size(), backends_.size(), [&](size_t worker, size_t k) {
-    const size_t i = order_[k];
+  RunOnWorkers(run_.order.size(), backends_.size(), [&](size_t worker, size_t k) {
+    const size_t i = run_.order[k];
     if (!selected_[i] || done_before_[i] || ResumeProblem(i, pass)) return;
     ProcessProblem(worker, i, pass);
     ReturnFreedMemory();
@@ -473,13 +474,13 @@ void DvpPatchMatchController::RunPass(const Pass& pass) {
 // was killed: its saved planes, and its maps if the pass writes maps.
 bool DvpPatchMatchController::ResumeProblem(size_t problem_idx, const Pass& pass) {
   if (summary_.resumed_from_pass != pass.index) return false;
-  const int r = problems_[problem_idx].ref_image_idx;
+  const int r = run_.problems[problem_idx].ref_image_idx;
   if (pass.write_maps && !workspace_->CheckMaps(r, MapTypeOf(pass)).empty()) return false;
   std::vector<Plane> planes;
   if (!LoadState(problem_idx, pass, &planes)) return false;
   std::lock_guard<std::mutex> lock(log_mutex_);
   LOG(INFO) << StringPrintf("[scale %d/%d, %s] %s: finished before the interruption",
-                            num_scales_ - pass.scale, num_scales_, pass.name,
+                            run_.num_scales - pass.scale, run_.num_scales, pass.name,
                             workspace_->ImageName(r).c_str());
   return true;
 }
@@ -487,11 +488,12 @@ bool DvpPatchMatchController::ResumeProblem(size_t problem_idx, const Pass& pass
 // Every output of the run is read back: a run whose maps did not reach the
 // disk intact does not end as a success.
 void DvpPatchMatchController::VerifyOutputs() const {
-  for (const Pass& pass : schedule_) {
+  for (const Pass& pass : run_.schedule) {
     if (!pass.write_maps) continue;
-    for (size_t i = 0; i < problems_.size(); ++i) {
-      if (done_before_[i] && MapTypeOf(pass) != output_type_) continue;
-      const std::string why = workspace_->CheckMaps(problems_[i].ref_image_idx, MapTypeOf(pass));
+    for (size_t i = 0; i < run_.problems.size(); ++i) {
+      if (done_before_[i] && MapTypeOf(pass) != run_.output_type) continue;
+      const int r = run_.problems[i].ref_image_idx;
+      const std::string why = workspace_->CheckMaps(r, MapTypeOf(pass));
       if (!why.empty()) {
         throw std::runtime_error("An output of this run did not reach the disk intact: " + why +
                                  ". Is the disk full? Rerun to recompute it.");
@@ -503,7 +505,7 @@ void DvpPatchMatchController::VerifyOutputs() const {
 void DvpPatchMatchController::ProcessProblem(size_t worker, size_t problem_idx,
                                              const Pass& pass) {
   const auto start = std::chrono::steady_clock::now();
-  const StereoProblem& problem = problems_[problem_idx];
+  const StereoProblem& problem = run_.problems[problem_idx];
   const std::unique_ptr<PreparedProblem> prepared = builder_->Build(problem_idx, problem, pass);
   const PassProblem& pp = prepared->problem;
   const HostImage& gray = *pp.ref_image;
@@ -526,12 +528,13 @@ PassResult DvpPatchMatchController::RunOnDevice(size_t worker, size_t problem_id
   try {
     return backends_[worker]->RunPass(pp);
   } catch (const DeviceError& e) {
-    const StereoProblem& problem = problems_[problem_idx];
+    const StereoProblem& problem = run_.problems[problem_idx];
     const HostImage& gray = *pp.ref_image;
     throw std::runtime_error(StringPrintf(
-        "[scale %d/%d, %s] %s (%dx%d, %zu sources) failed on %s: %s. %s", num_scales_ - pass.scale,
-        num_scales_, pass.name, workspace_->ImageName(problem.ref_image_idx).c_str(), gray.width,
-        gray.height, problem.src_image_idxs.size(), backends_[worker]->Name().c_str(), e.what(),
+        "[scale %d/%d, %s] %s (%dx%d, %zu sources) failed on %s: %s. %s",
+        run_.num_scales - pass.scale, run_.num_scales, pass.name,
+        workspace_->ImageName(problem.ref_image_idx).c_str(), gray.width, gray.height,
+        problem.src_image_idxs.size(), backends_[worker]->Name().c_str(), e.what(),
         DeviceFaultAdvice(e.fault(), gray.width, gray.height, problem.src_image_idxs.size())
             .c_str()));
   }
@@ -548,7 +551,7 @@ void DvpPatchMatchController::LogPass(size_t worker, size_t problem_idx, const P
     num_deformable += IsDeformable(params, result.reliable[k], result.num_anchors[k]);
   }
   for (float d : result.filtered_depth) num_valid += d > 0;
-  const StereoProblem& problem = problems_[problem_idx];
+  const StereoProblem& problem = run_.problems[problem_idx];
   const ViewInfo& ref = views_[problem.ref_image_idx];
   const HostImage& gray = ref.scales[pass.scale].gray;
   std::lock_guard<std::mutex> lock(log_mutex_);
@@ -560,7 +563,7 @@ void DvpPatchMatchController::LogPass(size_t worker, size_t problem_idx, const P
   LOG(INFO) << StringPrintf(
       "[scale %d/%d, %s] %s (%dx%d, %d sources) on %s: %.2f s, %.0f%% reliable, "
       "%.0f%% deformable, %.0f%% kept%s",
-      num_scales_ - pass.scale, num_scales_, pass.name, ref.name.c_str(), gray.width,
+      run_.num_scales - pass.scale, run_.num_scales, pass.name, ref.name.c_str(), gray.width,
       gray.height, static_cast<int>(problem.src_image_idxs.size()),
       backends_[worker]->Name().c_str(), seconds, 100.0 * num_reliable / n,
       100.0 * num_deformable / n, 100.0 * num_valid / n, device_memory.c_str());

@@ -31,9 +31,8 @@
 #include "colmap/mvs/dvp/stereo/pass_checkpoint.h"
 #include "colmap/mvs/dvp/stereo/pass_problem_builder.h"
 #include "colmap/mvs/dvp/stereo/patch_match_options.h"
-#include "colmap/mvs/dvp/stereo/problem_config.h"
-#include "colmap/mvs/dvp/stereo/run_settings.h"
 #include "colmap/mvs/dvp/stereo/schedule.h"
+#include "colmap/mvs/dvp/stereo/stereo_run.h"
 #include "colmap/mvs/dvp/stereo/views.h"
 #include "colmap/mvs/dvp/stereo/workers.h"
 #include "colmap/mvs/dvp/stereo/workspace.h"
@@ -41,16 +40,6 @@
 namespace colmap {
 namespace mvs {
 namespace dvp {
-
-struct DvpRunSummary {
-  int num_problems = 0;
-  int num_skipped = 0;  // outputs existed already (resume)
-  int resumed_from_pass = -1;  // the first pass this run computed, if it resumed
-  int num_scales = 0;
-  int num_image_loads = 0;  // image pyramids read: more than the images when the cache is small
-  std::string backend;
-  double seconds = 0;
-};
 
 class DvpPatchMatchController {
  public:
@@ -72,10 +61,8 @@ class DvpPatchMatchController {
 
   void ReadWorkspace();
   void ReadProblems();
-  void CheckReferenceSize(int image_idx) const;
   void FindFinishedProblems();
   void CreateWorkers();
-  void FindInvolvedImages();
   void ChooseNumScales();
   std::string Fingerprint() const;
   void PlanResume();
@@ -99,13 +86,11 @@ class DvpPatchMatchController {
   PassResult RunOnDevice(size_t worker, size_t problem_idx, const Pass& pass,
                          const PassProblem& pp) const;
   // One pass, of one shard (sharded_pass.cc).
-  DvpRunSummary PrintSchedule() const;
   DvpRunSummary RunOnePass(std::chrono::steady_clock::time_point start);
   void SelectProblems();
   bool PlanOnePass(const Pass& pass);
   bool AllSelectedFinished() const;
   bool HasStateAfter(size_t problem_idx, int pass) const;
-  std::vector<int> ImagesOfSelected() const;
   void CheckStatesFor(const Pass& previous) const;
   void VerifyPassOutputs(const Pass& pass) const;
   void RemoveStatesOfSelected(int pass) const;
@@ -114,23 +99,18 @@ class DvpPatchMatchController {
                const PassResult& result, double seconds);
 
   const DvpPatchMatchOptions options_;
-  RunSettings settings_;  // what the options mean for this workspace (ResolveSettings)
   const std::string workspace_path_;
   const std::string workspace_format_;
   const std::string config_path_;
   const BackendFactory make_backends_;
-  const MapType output_type_;
 
   std::unique_ptr<DvpWorkspace> workspace_;
-  std::vector<StereoProblem> problems_;
+  StereoRun run_;
   std::vector<bool> finished_;     // final maps exist and pass the check
   std::vector<bool> done_before_;  // finished before this run began (no pass states)
   std::vector<bool> selected_;     // the problems this process runs (a shard's, or all)
-  std::vector<size_t> order_;      // the order a pass runs them in (problem_order.h)
-  std::vector<Pass> schedule_;
   std::unique_ptr<PassCheckpoints> checkpoints_;
   int first_pass_ = 0;  // the first pass to run (> 0 when resuming)
-  std::vector<int> involved_;  // every reference and source image, sorted
   std::vector<int> problem_of_image_;  // image -> its problem, -1: none
   // Names, poses, sizes and intrinsics per scale; no pixels (view_pixels_).
   std::vector<ViewInfo> views_;
@@ -138,7 +118,6 @@ class DvpPatchMatchController {
   std::unique_ptr<SourceDepthCache> source_depths_;
   std::unique_ptr<PassProblemBuilder> builder_;  // reads the caches (ReadViews)
   std::vector<std::unique_ptr<Backend>> backends_;
-  int num_scales_ = 0;
   DvpRunSummary summary_;
   std::mutex log_mutex_;
 };

@@ -9,7 +9,6 @@
 // for byte, however the problems are sharded. The manifest (run.txt) is
 // written by the first shard of pass 0 and read by all the others; the
 // last shard of the final pass removes the states.
-#include <iostream>
 #include <stdexcept>
 
 #include "colmap/mvs/dvp/stereo/patch_match_controller.h"
@@ -21,36 +20,22 @@ namespace colmap {
 namespace mvs {
 namespace dvp {
 
-// `pass <p> scale <s>/<n> <name> [writes <type> maps]` per pass, for
-// drivers (one job array each) and people choosing --DvpPatchMatchStereo.pass.
-DvpRunSummary DvpPatchMatchController::PrintSchedule() const {
-  for (const Pass& pass : schedule_) {
-    std::cout << "pass " << pass.index << " scale " << num_scales_ - pass.scale << "/"
-              << num_scales_ << " " << pass.name;
-    if (pass.write_maps) std::cout << " writes " << MapTypeName(MapTypeOf(pass)) << " maps";
-    std::cout << "\n";
-  }
-  std::cout << "problems " << problems_.size() << "\noutput " << MapTypeName(output_type_)
-            << std::endl;
-  return summary_;
-}
-
 DvpRunSummary DvpPatchMatchController::RunOnePass(std::chrono::steady_clock::time_point start) {
   if (options_.overwrite) {
     throw std::invalid_argument(
         "--DvpPatchMatchStereo.overwrite cannot be combined with pass: the shards of a pass "
         "would discard each other's states. Remove stereo/depth_maps and normal_maps instead.");
   }
-  if (options_.pass >= static_cast<int>(schedule_.size())) {
+  if (options_.pass >= static_cast<int>(run_.schedule.size())) {
     throw std::invalid_argument("--DvpPatchMatchStereo.pass " + std::to_string(options_.pass) +
                                 ": the schedule has passes 0 to " +
-                                std::to_string(schedule_.size() - 1) +
+                                std::to_string(run_.schedule.size() - 1) +
                                 " (--DvpPatchMatchStereo.list_passes 1 lists them).");
   }
-  const Pass& pass = schedule_[options_.pass];
+  const Pass& pass = run_.schedule[options_.pass];
   SelectProblems();
   if (!PlanOnePass(pass)) return summary_;
-  for (size_t i = 0; i < problems_.size(); ++i) {
+  for (size_t i = 0; i < run_.problems.size(); ++i) {
     if (!selected_[i]) continue;
     summary_.num_problems++;
     // A problem that has moved on to a later pass has finished this one.
@@ -60,14 +45,14 @@ DvpRunSummary DvpPatchMatchController::RunOnePass(std::chrono::steady_clock::tim
     }
   }
   const std::string what = StringPrintf("pass %d (%s, scale %d/%d), %s", pass.index, pass.name,
-                                        num_scales_ - pass.scale, num_scales_,
+                                        run_.num_scales - pass.scale, run_.num_scales,
                                         options_.Selection().Describe().c_str());
   if (summary_.num_skipped < summary_.num_problems) {
     CreateWorkers();
     // Only the images of the selected problems are read, when their
     // problems run (the caches of ReadViews load on demand).
     ReadViews();
-    if (pass.index > 0) CheckStatesFor(schedule_[pass.index - 1]);
+    if (pass.index > 0) CheckStatesFor(run_.schedule[pass.index - 1]);
     summary_.resumed_from_pass = pass.index;  // a state of this pass is its record
     LOG(INFO) << "dvp_patch_match_stereo " << what << ": " << summary_.num_problems
               << " problems (" << summary_.num_skipped << " done), backend " << summary_.backend;
@@ -77,7 +62,7 @@ DvpRunSummary DvpPatchMatchController::RunOnePass(std::chrono::steady_clock::tim
     // nothing reads the states of the pass before the last.
     RemoveStatesOfSelected(pass.index - 2);
   }
-  if (pass.index + 1 == static_cast<int>(schedule_.size())) EndRunIfComplete();
+  if (pass.index + 1 == static_cast<int>(run_.schedule.size())) EndRunIfComplete();
   summary_.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   LOG(INFO) << StringPrintf("dvp_patch_match_stereo %s finished %d problems in %.1f s",
@@ -91,8 +76,8 @@ DvpRunSummary DvpPatchMatchController::RunOnePass(std::chrono::steady_clock::tim
 void DvpPatchMatchController::SelectProblems() {
   const ShardSelection selection = options_.Selection();
   std::vector<std::string> names;
-  for (size_t i = 0; i < problems_.size(); ++i) {
-    names.push_back(workspace_->ImageName(problems_[i].ref_image_idx));
+  for (size_t i = 0; i < run_.problems.size(); ++i) {
+    names.push_back(workspace_->ImageName(run_.problems[i].ref_image_idx));
     selected_[i] = selection.Selects(i, names.back());
   }
   const std::vector<std::string> unknown = selection.UnknownNames(names);
@@ -138,8 +123,9 @@ bool DvpPatchMatchController::PlanOnePass(const Pass& pass) {
 }
 
 bool DvpPatchMatchController::AllSelectedFinished() const {
-  for (size_t i = 0; i < problems_.size(); ++i) {
-    if (selected_[i] && !workspace_->CheckMaps(problems_[i].ref_image_idx, output_type_).empty()) {
+  for (size_t i = 0; i < run_.problems.size(); ++i) {
+    if (selected_[i] &&
+        !workspace_->CheckMaps(run_.problems[i].ref_image_idx, run_.output_type).empty()) {
       return false;
     }
   }
@@ -147,26 +133,11 @@ bool DvpPatchMatchController::AllSelectedFinished() const {
 }
 
 bool DvpPatchMatchController::HasStateAfter(size_t problem_idx, int pass) const {
-  const std::string name = workspace_->ImageName(problems_[problem_idx].ref_image_idx);
-  for (const Pass& later : schedule_) {
+  const std::string name = workspace_->ImageName(run_.problems[problem_idx].ref_image_idx);
+  for (const Pass& later : run_.schedule) {
     if (later.index > pass && ExistsFile(checkpoints_->StatePath(name, later.index))) return true;
   }
   return false;
-}
-
-// The reference and source images of the selected problems, sorted.
-std::vector<int> DvpPatchMatchController::ImagesOfSelected() const {
-  std::vector<bool> read(workspace_->GetModel().NumImages(), false);
-  for (size_t i = 0; i < problems_.size(); ++i) {
-    if (!selected_[i]) continue;
-    read[problems_[i].ref_image_idx] = true;
-    for (int src : problems_[i].src_image_idxs) read[src] = true;
-  }
-  std::vector<int> images;
-  for (size_t idx = 0; idx < read.size(); ++idx) {
-    if (read[idx]) images.push_back(static_cast<int>(idx));
-  }
-  return images;
 }
 
 // The states after `previous` of the selected problems (their planes) and
@@ -174,9 +145,9 @@ std::vector<int> DvpPatchMatchController::ImagesOfSelected() const {
 // of a shard must not start before every shard of the pass before ended.
 void DvpPatchMatchController::CheckStatesFor(const Pass& previous) const {
   std::vector<bool> read(workspace_->GetModel().NumImages(), false);
-  for (int idx : ImagesOfSelected()) read[idx] = true;
-  for (size_t i = 0; i < problems_.size(); ++i) {
-    const int r = problems_[i].ref_image_idx;
+  for (int idx : ImagesOf(run_.problems, selected_)) read[idx] = true;
+  for (size_t i = 0; i < run_.problems.size(); ++i) {
+    const int r = run_.problems[i].ref_image_idx;
     if (done_before_[i] || !read[r]) continue;
     const std::string state = checkpoints_->StatePath(workspace_->ImageName(r), previous.index);
     if (!ExistsFile(state)) {
@@ -189,16 +160,16 @@ void DvpPatchMatchController::CheckStatesFor(const Pass& previous) const {
 }
 
 void DvpPatchMatchController::VerifyPassOutputs(const Pass& pass) const {
-  for (size_t i = 0; i < problems_.size(); ++i) {
+  for (size_t i = 0; i < run_.problems.size(); ++i) {
     if (!selected_[i]) continue;
     // The final pass's states may be gone already (EndRunIfComplete of
     // another shard); its maps are its record.
     const std::string state =
-        checkpoints_->StatePath(workspace_->ImageName(problems_[i].ref_image_idx), pass.index);
-    const bool final_pass = pass.index == schedule_.back().index;
+        checkpoints_->StatePath(workspace_->ImageName(run_.problems[i].ref_image_idx), pass.index);
+    const bool final_pass = pass.index == run_.schedule.back().index;
     std::string why = final_pass || ExistsFile(state) ? "" : state + " is missing";
     if (why.empty() && pass.write_maps) {
-      why = workspace_->CheckMaps(problems_[i].ref_image_idx, MapTypeOf(pass));
+      why = workspace_->CheckMaps(run_.problems[i].ref_image_idx, MapTypeOf(pass));
     }
     if (!why.empty()) {
       throw std::runtime_error("An output of this run did not reach the disk intact: " + why +
@@ -209,8 +180,9 @@ void DvpPatchMatchController::VerifyPassOutputs(const Pass& pass) const {
 
 void DvpPatchMatchController::RemoveStatesOfSelected(int pass) const {
   if (pass < 0) return;
-  for (size_t i = 0; i < problems_.size(); ++i) {
-    if (selected_[i]) checkpoints_->Remove(workspace_->ImageName(problems_[i].ref_image_idx), pass);
+  for (size_t i = 0; i < run_.problems.size(); ++i) {
+    const std::string& name = workspace_->ImageName(run_.problems[i].ref_image_idx);
+    if (selected_[i]) checkpoints_->Remove(name, pass);
   }
 }
 
@@ -219,9 +191,9 @@ void DvpPatchMatchController::RemoveStatesOfSelected(int pass) const {
 void DvpPatchMatchController::EndRunIfComplete() {
   const ProcessLock plan(workspace_->PlanLockPath(), "dvp_patch_match_stereo", LockMode::kWait);
   if (checkpoints_->ReadManifest().rfind(Fingerprint(), 0) != 0) return;
-  const int last = schedule_.back().index;
-  for (size_t i = 0; i < problems_.size(); ++i) {
-    const std::string name = workspace_->ImageName(problems_[i].ref_image_idx);
+  const int last = run_.schedule.back().index;
+  for (size_t i = 0; i < run_.problems.size(); ++i) {
+    const std::string name = workspace_->ImageName(run_.problems[i].ref_image_idx);
     if (!done_before_[i] && !ExistsFile(checkpoints_->StatePath(name, last))) return;
   }
   checkpoints_->RemoveAll();
