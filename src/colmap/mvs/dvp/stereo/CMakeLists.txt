@@ -20,6 +20,8 @@ add_library(colmap_dvp_stereo STATIC
   prior_planes.h prior_planes.cc
   schedule.h schedule.cc
   stereo_run.h stereo_run.cc
+  # The parts of a run that the controller orchestrates.
+  resume_state.h resume_state.cc
   pass_problem_builder.h pass_problem_builder.cc
   patch_match_controller.h patch_match_controller.cc sharded_pass.cc)
 target_include_directories(colmap_dvp_stereo PUBLIC "${PROJECT_SOURCE_DIR}/src")
@@ -46,6 +48,10 @@ if(DVP_TESTS_ENABLED)
   dvp_add_test(dvp_stereo_model_test
     SRCS stereo_model_test.cc
     LINK_LIBS colmap_dvp_stereo colmap_scene colmap_dvp_util_testing)
+  # The parts of a run, each on the workspace without the kernel.
+  dvp_add_test(dvp_stereo_run_parts_test
+    SRCS resume_state_test.cc
+    LINK_LIBS colmap_dvp_stereo_testing)
   dvp_add_test(dvp_patch_match_test
     SRCS patch_match_controller_test.cc
     LINK_LIBS colmap_dvp_stereo_testing)

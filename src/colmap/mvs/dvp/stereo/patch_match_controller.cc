@@ -46,16 +46,6 @@ size_t ViewBytes(const ViewInfo& view) {
   return floats * sizeof(float);
 }
 
-// A run's manifest: its fingerprint, then a line per problem that was
-// finished before the run began.
-std::string DoneBeforeLine(const std::string& image_name) {
-  return "done before: " + image_name + "\n";
-}
-
-bool ListedDoneBefore(const std::string& manifest, const std::string& image_name) {
-  return manifest.find("\n" + DoneBeforeLine(image_name)) != std::string::npos;
-}
-
 double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -130,8 +120,6 @@ DvpRunSummary DvpPatchMatchController::Run() {
   ReadWorkspace();
   ResolveSettings();
   ReadProblems();
-  // A run of one pass checks the final maps only where it needs them (sharded_pass.cc).
-  if (options_.pass < 0 && !options_.list_passes) FindFinishedProblems();
   run_.images = ImagesOf(run_.problems);
   ChooseNumScales();
   run_.schedule = MakeSchedule(run_.num_scales, options_.geom_consistency,
@@ -140,11 +128,20 @@ DvpRunSummary DvpPatchMatchController::Run() {
     ListPasses(run_, std::cout);
     return summary_;
   }
-  checkpoints_ = std::make_unique<PassCheckpoints>(workspace_->ResumeDir());
+  resume_ = std::make_unique<ResumeState>(*workspace_, run_, options_);
+  // A run of one pass checks the final maps only where it needs them
+  // (sharded_pass.cc).
   if (options_.pass >= 0) return RunOnePass(start);
-  if (summary_.num_skipped == summary_.num_problems &&
-      checkpoints_->ReadManifest().rfind(Fingerprint(), 0) != 0) {
-    checkpoints_->RemoveAll();
+  return RunAllPasses(start);
+}
+
+// Every pass of the schedule over every unfinished problem, resuming a run
+// killed part way.
+DvpRunSummary DvpPatchMatchController::RunAllPasses(std::chrono::steady_clock::time_point start) {
+  summary_.num_problems = static_cast<int>(run_.problems.size());
+  summary_.num_skipped = resume_->FindFinishedProblems();
+  if (summary_.num_skipped == summary_.num_problems && !resume_->InProgress()) {
+    resume_->Checkpoints().RemoveAll();
     LOG(INFO) << "All " << summary_.num_problems << " problems have their outputs already; "
               << "nothing to do (--DvpPatchMatchStereo.overwrite 1 recomputes them).";
     return summary_;
@@ -153,13 +150,14 @@ DvpRunSummary DvpPatchMatchController::Run() {
   // workspace resumes without touching a GPU.
   CreateWorkers();
   ReadViews();
-  PlanResume();
+  summary_.resumed_from_pass = resume_->PlanResume(views_);
+  summary_.num_skipped = resume_->NumFinished();
   LOG(INFO) << "dvp_patch_match_stereo: " << run_.problems.size() << " problems ("
             << summary_.num_skipped << " already done), " << run_.num_scales
             << " scale(s), backend " << summary_.backend;
   RunSchedule();
   VerifyOutputs();
-  checkpoints_->RemoveAll();
+  resume_->Checkpoints().RemoveAll();
   summary_.num_image_loads = view_pixels_->NumLoads();
   summary_.seconds = SecondsSince(start);
   LOG(INFO) << StringPrintf(
@@ -174,6 +172,19 @@ void DvpPatchMatchController::ReadWorkspace() {
   workspace_ = std::make_unique<DvpWorkspace>(workspace_path_, workspace_format_, config_path_,
                                               options_.prior_path, options_.max_image_size,
                                               options_.Selection());
+}
+
+// Once, before anything reads the settings (fingerprints, passes). A
+// workspace without priors runs as stock DVP would without its prior maps:
+// the defaults read them, and a drop-in run before dvp_prior_extractor
+// must still work.
+void DvpPatchMatchController::ResolveSettings() {
+  run_.settings = ResolveRunSettings(options_, workspace_->HasPriors());
+  if (!run_.settings.runs_without_priors) return;
+  LOG(WARNING) << "No priors in " << workspace_->PriorsDir()
+               << ": running without the depth-edge aligned prior, the initialisation "
+                  "from the coarse depth and the planar prior (run colmap "
+                  "dvp_prior_extractor first to use them).";
 }
 
 void DvpPatchMatchController::ReadProblems() {
@@ -202,24 +213,6 @@ void DvpPatchMatchController::ReadProblems() {
   run_.order = CacheFriendlyOrder(problems);
 }
 
-// A final map that exists but fails the check is named and recomputed.
-void DvpPatchMatchController::FindFinishedProblems() {
-  summary_.num_problems = static_cast<int>(run_.problems.size());
-  finished_.assign(run_.problems.size(), false);
-  for (size_t i = 0; i < run_.problems.size(); ++i) {
-    if (options_.overwrite) continue;
-    const int r = run_.problems[i].ref_image_idx;
-    const std::string why = workspace_->CheckMaps(r, run_.output_type);
-    finished_[i] = why.empty();
-    if (finished_[i]) {
-      ++summary_.num_skipped;
-    } else if (ExistsFile(workspace_->DepthMapPath(r, run_.output_type)) ||
-               ExistsFile(workspace_->NormalMapPath(r, run_.output_type))) {
-      LOG(WARNING) << why << "; recomputing " << workspace_->ImageName(r) << ".";
-    }
-  }
-}
-
 void DvpPatchMatchController::CreateWorkers() {
   backends_ = make_backends_();
   THROW_CHECK(!backends_.empty());
@@ -237,160 +230,6 @@ void DvpPatchMatchController::ChooseNumScales() {
   }
   run_.num_scales = NumScalesFor(options_.num_scales, max_side, options_.coarsest_max_size);
   summary_.num_scales = run_.num_scales;
-}
-
-// Once, before anything reads the settings (fingerprints, passes). A
-// workspace without priors runs as stock DVP would without its prior maps:
-// the defaults read them, and a drop-in run before dvp_prior_extractor
-// must still work.
-void DvpPatchMatchController::ResolveSettings() {
-  run_.settings = ResolveRunSettings(options_, workspace_->HasPriors());
-  if (!run_.settings.runs_without_priors) return;
-  LOG(WARNING) << "No priors in " << workspace_->PriorsDir()
-               << ": running without the depth-edge aligned prior, the initialisation "
-                  "from the coarse depth and the planar prior (run colmap "
-                  "dvp_prior_extractor first to use them).";
-}
-
-std::string DvpPatchMatchController::Fingerprint() const {
-  std::vector<std::string> problems;
-  for (const StereoProblem& p : run_.problems) {
-    std::string line = workspace_->ImageName(p.ref_image_idx) + ":";
-    for (int src : p.src_image_idxs) line += " " + workspace_->ImageName(src);
-    problems.push_back(line);
-  }
-  const bool priors = run_.settings.reads_labels || run_.settings.reads_prior_depth;
-  return RunFingerprint(run_.settings.kernel, run_.num_scales, options_.geom_consistency,
-                        options_.num_geom_passes, options_.max_image_size,
-                        run_.settings.init_from_prior_depth, priors ? workspace_->PriorsDir() : "",
-                        problems);
-}
-
-// Resumes the run whose states are on disk when it is this run (same
-// fingerprint) and they are intact; otherwise starts over and records this
-// run. Problems finished before the run began are listed in its manifest.
-void DvpPatchMatchController::PlanResume() {
-  const std::string fingerprint = Fingerprint();
-  const std::string manifest = checkpoints_->ReadManifest();
-  first_pass_ = 0;
-  if (!options_.overwrite && manifest.rfind(fingerprint, 0) == 0) {
-    ReadDoneBeforeFrom(manifest);
-    bool intact = true;
-    for (size_t i = 0; i < run_.problems.size(); ++i) {
-      intact = intact && (!done_before_[i] || finished_[i]);
-    }
-    first_pass_ = LastCompletePass() + 1;
-    intact = intact && MapsOfPassesBeforeExist(first_pass_);
-    if (intact && (first_pass_ == 0 || StatesOfPassAreIntact(first_pass_ - 1))) {
-      summary_.resumed_from_pass = first_pass_;
-      LOG(INFO) << "Resuming an interrupted run at pass " << first_pass_ << " of "
-                << run_.schedule.size() << " from the states in " << checkpoints_->Dir() << ".";
-      return;
-    }
-    LOG(WARNING) << "The pass states in " << checkpoints_->Dir()
-                 << " are incomplete; starting the run over.";
-  } else if (!manifest.empty()) {
-    ForgetMapsOfOtherRun(manifest);
-  }
-  StartOver();
-}
-
-void DvpPatchMatchController::ForgetMapsOfOtherRun(const std::string& manifest) {
-  LOG(WARNING) << "The pass states in " << checkpoints_->Dir()
-               << " are of a run with other options or problems; starting over.";
-  // What that run finished is of its options: only what it found done stays.
-  for (size_t i = 0; i < run_.problems.size(); ++i) {
-    const std::string name = workspace_->ImageName(run_.problems[i].ref_image_idx);
-    if (!finished_[i] || ListedDoneBefore(manifest, name)) continue;
-    LOG(WARNING) << "The maps of " << name << " are from that interrupted run; recomputing them.";
-    finished_[i] = false;
-    --summary_.num_skipped;
-  }
-}
-
-// A new run: no states, and a manifest of what was finished before it.
-void DvpPatchMatchController::StartOver() {
-  first_pass_ = 0;
-  done_before_ = finished_;
-  checkpoints_->RemoveAll();
-  std::string record = Fingerprint();
-  for (size_t i = 0; i < run_.problems.size(); ++i) {
-    const std::string& name = workspace_->ImageName(run_.problems[i].ref_image_idx);
-    if (done_before_[i]) record += DoneBeforeLine(name);
-  }
-  checkpoints_->WriteManifest(record);
-}
-
-void DvpPatchMatchController::ReadDoneBeforeFrom(const std::string& manifest) {
-  done_before_.assign(run_.problems.size(), false);
-  for (size_t i = 0; i < run_.problems.size(); ++i) {
-    const std::string& name = workspace_->ImageName(run_.problems[i].ref_image_idx);
-    done_before_[i] = ListedDoneBefore(manifest, name);
-  }
-}
-
-// The last pass that every problem of the run finished, or -1.
-int DvpPatchMatchController::LastCompletePass() const {
-  int last = -1;
-  for (const Pass& pass : run_.schedule) {
-    bool complete = true;
-    for (size_t i = 0; i < run_.problems.size() && complete; ++i) {
-      complete = done_before_[i] ||
-                 ExistsFile(checkpoints_->StatePath(
-                     workspace_->ImageName(run_.problems[i].ref_image_idx), pass.index));
-    }
-    if (complete) last = pass.index;
-  }
-  return last;
-}
-
-// Whether the maps that passes before first_pass wrote still pass the check.
-bool DvpPatchMatchController::MapsOfPassesBeforeExist(int first_pass) const {
-  for (const Pass& pass : run_.schedule) {
-    if (pass.index >= first_pass || !pass.write_maps) continue;
-    for (size_t i = 0; i < run_.problems.size(); ++i) {
-      if (done_before_[i]) continue;
-      const int r = run_.problems[i].ref_image_idx;
-      const std::string why = workspace_->CheckMaps(r, MapTypeOf(pass));
-      if (!why.empty()) {
-        LOG(WARNING) << why << ".";
-        return false;
-      }
-    }
-  }
-  return true;
-}
-
-// Whether every run problem's planes after `pass` load, as that pass left them.
-bool DvpPatchMatchController::StatesOfPassAreIntact(int pass) const {
-  std::vector<Plane> planes;
-  for (size_t i = 0; i < run_.problems.size(); ++i) {
-    if (!done_before_[i] && !LoadState(i, run_.schedule[pass], &planes)) return false;
-  }
-  return true;
-}
-
-bool DvpPatchMatchController::LoadState(size_t problem_idx, const Pass& pass,
-                                        std::vector<Plane>* planes) const {
-  const ViewInfo& ref = views_[run_.problems[problem_idx].ref_image_idx];
-  const HostImage& size = ref.scales[pass.scale].gray;
-  return checkpoints_->Load(ref.name, pass.index, size.width, size.height, planes);
-}
-
-// The problem's planes after the pass before `pass`, which it ran.
-std::vector<Plane> DvpPatchMatchController::PlanesBefore(size_t problem_idx,
-                                                         const Pass& pass) const {
-  const std::vector<StereoProblem>& problems = run_.problems;
-  std::vector<Plane> planes;
-  const Pass& before = run_.schedule.at(pass.index - 1);
-  if (!LoadState(problem_idx, before, &planes)) {
-    throw std::runtime_error(
-        "The state " +
-        checkpoints_->StatePath(views_[problems[problem_idx].ref_image_idx].name, before.index) +
-        " of the previous pass is missing or damaged (was it removed during the run?); rerun "
-        "to start over.");
-  }
-  return planes;
 }
 
 // What each image keeps in memory for the whole run is its geometry; its
@@ -413,8 +252,9 @@ void DvpPatchMatchController::ReadViews() {
       [](const HostImage& depth) { return depth.data.size() * sizeof(float); });
   builder_ = std::make_unique<PassProblemBuilder>(
       run_.settings, workspace_->GetModel().DepthRanges(), run_.num_scales, view_pixels_.get(),
-      source_depths_.get(),
-      [this](size_t problem_idx, const Pass& pass) { return PlanesBefore(problem_idx, pass); });
+      source_depths_.get(), [this](size_t problem_idx, const Pass& pass) {
+        return resume_->PlanesBefore(views_[run_.problems[problem_idx].ref_image_idx], pass);
+      });
 }
 
 // An image's pyramid, and the prior's maps when it is a reference and the
@@ -435,27 +275,27 @@ HostImage DvpPatchMatchController::LoadSourceDepth(const DepthKey& key) const {
   const auto [pass_index, image_idx] = key;
   const int problem = problem_of_image_[image_idx];
   if (problem < 0) return HostImage();
-  const HostImage& size = views_[image_idx].scales[run_.schedule[pass_index].scale].gray;
-  if (done_before_[problem]) {
+  const std::vector<Pass>& schedule = run_.schedule;
+  const HostImage& size = views_[image_idx].scales[schedule[pass_index].scale].gray;
+  if (resume_->DoneBefore(problem)) {
     return ResampleNearest(workspace_->ReadDepthMap(image_idx, run_.output_type), size.width,
                            size.height);
   }
   if (pass_index == 0) return HostImage();
-  const HostImage& before = views_[image_idx].scales[run_.schedule[pass_index - 1].scale].gray;
-  const HostImage depth =
-      DepthImage(PlanesBefore(problem, run_.schedule[pass_index]), before.width, before.height);
+  const HostImage& before = views_[image_idx].scales[schedule[pass_index - 1].scale].gray;
+  const HostImage depth = DepthImage(resume_->PlanesBefore(views_[image_idx], schedule[pass_index]),
+                                     before.width, before.height);
   return depth.width == size.width ? depth : ResampleNearest(depth, size.width, size.height);
 }
 
 void DvpPatchMatchController::RunSchedule() {
+  const std::vector<bool> all(run_.problems.size(), true);
   for (const Pass& pass : run_.schedule) {
-    if (pass.index < first_pass_) continue;
+    if (pass.index < resume_->FirstPass()) continue;
     RunPass(pass);
     source_depths_->EraseIf([&](const DepthKey& key) { return key.first <= pass.index; });
     // Every problem has finished this pass: nothing reads the one before.
-    for (size_t i = 0; i < run_.problems.size() && pass.index > 0; ++i) {
-      checkpoints_->Remove(workspace_->ImageName(run_.problems[i].ref_image_idx), pass.index - 1);
-    }
+    resume_->RemoveStates(pass.index - 1, all);
   }
 }
 
@@ -464,20 +304,18 @@ void DvpPatchMatchController::RunSchedule() {
 void DvpPatchMatchController::RunPass(const Pass& pass) {
   RunOnWorkers(run_.order.size(), backends_.size(), [&](size_t worker, size_t k) {
     const size_t i = run_.order[k];
-    if (!selected_[i] || done_before_[i] || ResumeProblem(i, pass)) return;
+    if (!selected_[i] || resume_->DoneBefore(i) || ResumeProblem(i, pass)) return;
     ProcessProblem(worker, i, pass);
     ReturnFreedMemory();
   });
 }
 
 // A problem of the pass a run resumes at that finished it before the run
-// was killed: its saved planes, and its maps if the pass writes maps.
+// was killed.
 bool DvpPatchMatchController::ResumeProblem(size_t problem_idx, const Pass& pass) {
   if (summary_.resumed_from_pass != pass.index) return false;
   const int r = run_.problems[problem_idx].ref_image_idx;
-  if (pass.write_maps && !workspace_->CheckMaps(r, MapTypeOf(pass)).empty()) return false;
-  std::vector<Plane> planes;
-  if (!LoadState(problem_idx, pass, &planes)) return false;
+  if (!resume_->FinishedBeforeInterruption(problem_idx, views_[r], pass)) return false;
   std::lock_guard<std::mutex> lock(log_mutex_);
   LOG(INFO) << StringPrintf("[scale %d/%d, %s] %s: finished before the interruption",
                             run_.num_scales - pass.scale, run_.num_scales, pass.name,
@@ -491,7 +329,7 @@ void DvpPatchMatchController::VerifyOutputs() const {
   for (const Pass& pass : run_.schedule) {
     if (!pass.write_maps) continue;
     for (size_t i = 0; i < run_.problems.size(); ++i) {
-      if (done_before_[i] && MapTypeOf(pass) != run_.output_type) continue;
+      if (resume_->DoneBefore(i) && MapTypeOf(pass) != run_.output_type) continue;
       const int r = run_.problems[i].ref_image_idx;
       const std::string why = workspace_->CheckMaps(r, MapTypeOf(pass));
       if (!why.empty()) {
@@ -517,7 +355,8 @@ void DvpPatchMatchController::ProcessProblem(size_t worker, size_t problem_idx,
                           result.filtered_depth, normals);
   }
   // After the maps: a saved state says that the problem finished the pass.
-  checkpoints_->Save(prepared->ref->name, pass.index, gray.width, gray.height, result.planes);
+  resume_->Checkpoints().Save(prepared->ref->name, pass.index, gray.width, gray.height,
+                              result.planes);
   LogPass(worker, problem_idx, pass, pp.params, result, SecondsSince(start));
 }
 

@@ -6,31 +6,28 @@
 // through DvpWorkspace, the pass states of a resumable run through
 // PassCheckpoints.
 //
-// Resume: a problem whose final maps pass DvpWorkspace::CheckMaps is
-// finished; others are (re)computed, with a warning naming a map that
-// failed the check. A run killed part way resumes from the pass states it
-// saved (same fingerprint), and then writes the maps an uninterrupted run
-// writes, byte for byte. Problems finished before a run began (no states:
-// an earlier run, another configuration) lend their final depth maps to
-// the others as source depths in every pass.
+// The parts it runs: the schedule (schedule.h), the resume state of a run
+// killed part way (resume_state.h) and a problem's inputs for a pass
+// (pass_problem_builder.h).
 //
 // Host memory: a pass reads its own planes and its sources' depths of the
-// pass before from those states on disk, and the image pyramids and prior
-// maps through caches bounded by cache_size; only the problems in flight
-// hold more. So memory does not grow with the number of images.
+// pass before from the resume state's files on disk, and the image
+// pyramids and prior maps through caches bounded by cache_size; only the
+// problems in flight hold more. So memory does not grow with the number of
+// images.
 #pragma once
 
 #include <chrono>
+#include <cstddef>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
 
 #include "colmap/mvs/dvp/kernel/backend.h"
-#include "colmap/mvs/dvp/stereo/bounded_cache.h"
-#include "colmap/mvs/dvp/stereo/pass_checkpoint.h"
 #include "colmap/mvs/dvp/stereo/pass_problem_builder.h"
 #include "colmap/mvs/dvp/stereo/patch_match_options.h"
+#include "colmap/mvs/dvp/stereo/resume_state.h"
 #include "colmap/mvs/dvp/stereo/schedule.h"
 #include "colmap/mvs/dvp/stereo/stereo_run.h"
 #include "colmap/mvs/dvp/stereo/views.h"
@@ -60,24 +57,14 @@ class DvpPatchMatchController {
   static HostImage DepthImage(const std::vector<Plane>& planes, int width, int height);
 
   void ReadWorkspace();
+  void ResolveSettings();
   void ReadProblems();
-  void FindFinishedProblems();
-  void CreateWorkers();
   void ChooseNumScales();
-  std::string Fingerprint() const;
-  void PlanResume();
-  void ForgetMapsOfOtherRun(const std::string& manifest);
-  void StartOver();
-  void ReadDoneBeforeFrom(const std::string& manifest);
-  int LastCompletePass() const;
-  bool MapsOfPassesBeforeExist(int first_pass) const;
-  bool StatesOfPassAreIntact(int pass) const;
-  bool LoadState(size_t problem_idx, const Pass& pass, std::vector<Plane>* planes) const;
-  std::vector<Plane> PlanesBefore(size_t problem_idx, const Pass& pass) const;
+  DvpRunSummary RunAllPasses(std::chrono::steady_clock::time_point start);
+  void CreateWorkers();
   void ReadViews();
   ViewInfo LoadViewPixels(int image_idx) const;
   HostImage LoadSourceDepth(const DepthKey& key) const;
-  void ResolveSettings();
   void RunSchedule();
   void RunPass(const Pass& pass);
   bool ResumeProblem(size_t problem_idx, const Pass& pass);
@@ -85,6 +72,8 @@ class DvpPatchMatchController {
   void ProcessProblem(size_t worker, size_t problem_idx, const Pass& pass);
   PassResult RunOnDevice(size_t worker, size_t problem_idx, const Pass& pass,
                          const PassProblem& pp) const;
+  void LogPass(size_t worker, size_t problem_idx, const Pass& pass, const KernelParams& params,
+               const PassResult& result, double seconds);
   // One pass, of one shard (sharded_pass.cc).
   DvpRunSummary RunOnePass(std::chrono::steady_clock::time_point start);
   void SelectProblems();
@@ -93,10 +82,7 @@ class DvpPatchMatchController {
   bool HasStateAfter(size_t problem_idx, int pass) const;
   void CheckStatesFor(const Pass& previous) const;
   void VerifyPassOutputs(const Pass& pass) const;
-  void RemoveStatesOfSelected(int pass) const;
   void EndRunIfComplete();
-  void LogPass(size_t worker, size_t problem_idx, const Pass& pass, const KernelParams& params,
-               const PassResult& result, double seconds);
 
   const DvpPatchMatchOptions options_;
   const std::string workspace_path_;
@@ -106,11 +92,8 @@ class DvpPatchMatchController {
 
   std::unique_ptr<DvpWorkspace> workspace_;
   StereoRun run_;
-  std::vector<bool> finished_;     // final maps exist and pass the check
-  std::vector<bool> done_before_;  // finished before this run began (no pass states)
-  std::vector<bool> selected_;     // the problems this process runs (a shard's, or all)
-  std::unique_ptr<PassCheckpoints> checkpoints_;
-  int first_pass_ = 0;  // the first pass to run (> 0 when resuming)
+  std::vector<bool> selected_;  // the problems this process runs (a shard's, or all)
+  std::unique_ptr<ResumeState> resume_;
   std::vector<int> problem_of_image_;  // image -> its problem, -1: none
   // Names, poses, sizes and intrinsics per scale; no pixels (view_pixels_).
   std::vector<ViewInfo> views_;

@@ -10,8 +10,10 @@
 // written by the first shard of pass 0 and read by all the others; the
 // last shard of the final pass removes the states.
 #include <stdexcept>
+#include <string>
 
 #include "colmap/mvs/dvp/stereo/patch_match_controller.h"
+#include "colmap/mvs/dvp/util/process_lock.h"
 #include "colmap/util/logging.h"
 #include "colmap/util/misc.h"
 #include "colmap/util/string.h"
@@ -26,20 +28,21 @@ DvpRunSummary DvpPatchMatchController::RunOnePass(std::chrono::steady_clock::tim
         "--DvpPatchMatchStereo.overwrite cannot be combined with pass: the shards of a pass "
         "would discard each other's states. Remove stereo/depth_maps and normal_maps instead.");
   }
-  if (options_.pass >= static_cast<int>(run_.schedule.size())) {
+  const std::vector<SchedulePass>& schedule = run_.schedule;
+  if (options_.pass >= static_cast<int>(schedule.size())) {
     throw std::invalid_argument("--DvpPatchMatchStereo.pass " + std::to_string(options_.pass) +
                                 ": the schedule has passes 0 to " +
-                                std::to_string(run_.schedule.size() - 1) +
+                                std::to_string(schedule.size() - 1) +
                                 " (--DvpPatchMatchStereo.list_passes 1 lists them).");
   }
-  const Pass& pass = run_.schedule[options_.pass];
+  const SchedulePass& pass = schedule[options_.pass];
   SelectProblems();
   if (!PlanOnePass(pass)) return summary_;
   for (size_t i = 0; i < run_.problems.size(); ++i) {
     if (!selected_[i]) continue;
     summary_.num_problems++;
     // A problem that has moved on to a later pass has finished this one.
-    if (done_before_[i] || HasStateAfter(i, pass.index)) {
+    if (resume_->DoneBefore(i) || HasStateAfter(i, pass.index)) {
       selected_[i] = false;
       summary_.num_skipped++;
     }
@@ -48,21 +51,22 @@ DvpRunSummary DvpPatchMatchController::RunOnePass(std::chrono::steady_clock::tim
                                         run_.num_scales - pass.scale, run_.num_scales,
                                         options_.Selection().Describe().c_str());
   if (summary_.num_skipped < summary_.num_problems) {
-    CreateWorkers();
     // Only the images of the selected problems are read, when their
     // problems run (the caches of ReadViews load on demand).
+    CreateWorkers();
     ReadViews();
-    if (pass.index > 0) CheckStatesFor(run_.schedule[pass.index - 1]);
+    if (pass.index > 0) CheckStatesFor(schedule[pass.index - 1]);
     summary_.resumed_from_pass = pass.index;  // a state of this pass is its record
     LOG(INFO) << "dvp_patch_match_stereo " << what << ": " << summary_.num_problems
-              << " problems (" << summary_.num_skipped << " done), backend " << summary_.backend;
+              << " problems (" << summary_.num_skipped << " done), backend "
+              << summary_.backend;
     RunPass(pass);
     VerifyPassOutputs(pass);
     // Every pass before this one is complete (its job array succeeded):
     // nothing reads the states of the pass before the last.
-    RemoveStatesOfSelected(pass.index - 2);
+    resume_->RemoveStates(pass.index - 2, selected_);
   }
-  if (pass.index + 1 == static_cast<int>(run_.schedule.size())) EndRunIfComplete();
+  if (pass.index + 1 == static_cast<int>(schedule.size())) EndRunIfComplete();
   summary_.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   LOG(INFO) << StringPrintf("dvp_patch_match_stereo %s finished %d problems in %.1f s",
@@ -88,13 +92,14 @@ void DvpPatchMatchController::SelectProblems() {
   }
 }
 
-// done_before_ from the run's manifest, which the first shard of pass 0
-// writes. False when there is nothing to do: the run has ended.
-bool DvpPatchMatchController::PlanOnePass(const Pass& pass) {
+// What was done before the run, from the run's manifest, which the first
+// shard of pass 0 writes. False when there is nothing to do: the run has
+// ended.
+bool DvpPatchMatchController::PlanOnePass(const SchedulePass& pass) {
   const ProcessLock plan(workspace_->PlanLockPath(), "dvp_patch_match_stereo", LockMode::kWait);
-  const std::string manifest = checkpoints_->ReadManifest();
-  if (manifest.rfind(Fingerprint(), 0) == 0) {
-    ReadDoneBeforeFrom(manifest);
+  const std::string manifest = resume_->Checkpoints().ReadManifest();
+  if (resume_->IsThisRun(manifest)) {
+    resume_->ReadDoneBeforeFrom(manifest);
     return true;
   }
   if (pass.index > 0) {
@@ -106,18 +111,19 @@ bool DvpPatchMatchController::PlanOnePass(const Pass& pass) {
     throw std::runtime_error(
         "Pass " + std::to_string(pass.index) + " reads the states of pass " +
         std::to_string(pass.index - 1) + " of a run with these options, and " +
-        checkpoints_->Dir() + (manifest.empty() ? " holds no run" : " holds a run with other "
-                                                                     "options or problems") +
+        resume_->Checkpoints().Dir() +
+        (manifest.empty() ? " holds no run" : " holds a run with other options or problems") +
         ". Run the passes from 0 with the same options.");
   }
-  FindFinishedProblems();
+  summary_.num_problems = static_cast<int>(run_.problems.size());
+  summary_.num_skipped = resume_->FindFinishedProblems();
   if (summary_.num_skipped == summary_.num_problems) {
     LOG(INFO) << "All " << summary_.num_problems << " problems have their outputs already; "
               << "nothing to do.";
     return false;
   }
-  if (!manifest.empty()) ForgetMapsOfOtherRun(manifest);
-  StartOver();
+  if (!manifest.empty()) resume_->ForgetMapsOfOtherRun(manifest);
+  resume_->StartOver();
   summary_ = DvpRunSummary();  // counted again for this shard
   return true;
 }
@@ -133,9 +139,11 @@ bool DvpPatchMatchController::AllSelectedFinished() const {
 }
 
 bool DvpPatchMatchController::HasStateAfter(size_t problem_idx, int pass) const {
-  const std::string name = workspace_->ImageName(run_.problems[problem_idx].ref_image_idx);
-  for (const Pass& later : run_.schedule) {
-    if (later.index > pass && ExistsFile(checkpoints_->StatePath(name, later.index))) return true;
+  const std::string& name = workspace_->ImageName(run_.problems[problem_idx].ref_image_idx);
+  for (const SchedulePass& later : run_.schedule) {
+    if (later.index > pass && ExistsFile(resume_->Checkpoints().StatePath(name, later.index))) {
+      return true;
+    }
   }
   return false;
 }
@@ -143,13 +151,14 @@ bool DvpPatchMatchController::HasStateAfter(size_t problem_idx, int pass) const 
 // The states after `previous` of the selected problems (their planes) and
 // of the problems of their source images (their depths) are there: a pass
 // of a shard must not start before every shard of the pass before ended.
-void DvpPatchMatchController::CheckStatesFor(const Pass& previous) const {
+void DvpPatchMatchController::CheckStatesFor(const SchedulePass& previous) const {
   std::vector<bool> read(workspace_->GetModel().NumImages(), false);
   for (int idx : ImagesOf(run_.problems, selected_)) read[idx] = true;
   for (size_t i = 0; i < run_.problems.size(); ++i) {
     const int r = run_.problems[i].ref_image_idx;
-    if (done_before_[i] || !read[r]) continue;
-    const std::string state = checkpoints_->StatePath(workspace_->ImageName(r), previous.index);
+    if (resume_->DoneBefore(i) || !read[r]) continue;
+    const std::string state =
+        resume_->Checkpoints().StatePath(workspace_->ImageName(r), previous.index);
     if (!ExistsFile(state)) {
       throw std::runtime_error("The state of " + workspace_->ImageName(r) + " after pass " +
                                std::to_string(previous.index) + " (" + state +
@@ -159,18 +168,17 @@ void DvpPatchMatchController::CheckStatesFor(const Pass& previous) const {
   }
 }
 
-void DvpPatchMatchController::VerifyPassOutputs(const Pass& pass) const {
+void DvpPatchMatchController::VerifyPassOutputs(const SchedulePass& pass) const {
   for (size_t i = 0; i < run_.problems.size(); ++i) {
     if (!selected_[i]) continue;
+    const int r = run_.problems[i].ref_image_idx;
     // The final pass's states may be gone already (EndRunIfComplete of
     // another shard); its maps are its record.
     const std::string state =
-        checkpoints_->StatePath(workspace_->ImageName(run_.problems[i].ref_image_idx), pass.index);
+        resume_->Checkpoints().StatePath(workspace_->ImageName(r), pass.index);
     const bool final_pass = pass.index == run_.schedule.back().index;
     std::string why = final_pass || ExistsFile(state) ? "" : state + " is missing";
-    if (why.empty() && pass.write_maps) {
-      why = workspace_->CheckMaps(run_.problems[i].ref_image_idx, MapTypeOf(pass));
-    }
+    if (why.empty() && pass.write_maps) why = workspace_->CheckMaps(r, MapTypeOf(pass));
     if (!why.empty()) {
       throw std::runtime_error("An output of this run did not reach the disk intact: " + why +
                                ". Is the disk full? Rerun to recompute it.");
@@ -178,25 +186,19 @@ void DvpPatchMatchController::VerifyPassOutputs(const Pass& pass) const {
   }
 }
 
-void DvpPatchMatchController::RemoveStatesOfSelected(int pass) const {
-  if (pass < 0) return;
-  for (size_t i = 0; i < run_.problems.size(); ++i) {
-    const std::string& name = workspace_->ImageName(run_.problems[i].ref_image_idx);
-    if (selected_[i]) checkpoints_->Remove(name, pass);
-  }
-}
-
 // The last shard of the final pass to end removes the run's states (and
 // what killed tasks left): a later run starts afresh, as after a single process.
 void DvpPatchMatchController::EndRunIfComplete() {
   const ProcessLock plan(workspace_->PlanLockPath(), "dvp_patch_match_stereo", LockMode::kWait);
-  if (checkpoints_->ReadManifest().rfind(Fingerprint(), 0) != 0) return;
+  if (!resume_->InProgress()) return;
   const int last = run_.schedule.back().index;
   for (size_t i = 0; i < run_.problems.size(); ++i) {
-    const std::string name = workspace_->ImageName(run_.problems[i].ref_image_idx);
-    if (!done_before_[i] && !ExistsFile(checkpoints_->StatePath(name, last))) return;
+    const std::string& name = workspace_->ImageName(run_.problems[i].ref_image_idx);
+    if (!resume_->DoneBefore(i) && !ExistsFile(resume_->Checkpoints().StatePath(name, last))) {
+      return;
+    }
   }
-  checkpoints_->RemoveAll();
+  resume_->Checkpoints().RemoveAll();
   workspace_->RemoveTemporariesOfDeadRuns();
   LOG(INFO) << "Every problem has finished the final pass: the run is complete.";
 }

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "colmap/mvs/dvp/kernel/test_scene.h"
+#include "colmap/mvs/dvp/stereo/problem_order.h"
 #include "colmap/mvs/dvp/util/test_support.h"
 #include "colmap/sensor/bitmap.h"
 
@@ -84,6 +85,45 @@ void WriteSparseModel(const Reconstruction& model, double points_z, const fs::pa
     rec.AddPoint3D(xyz[k], track);
   }
   rec.WriteBinary((root / "sparse").string());
+}
+
+TestRunParts::TestRunParts(const fs::path& root, const DvpPatchMatchOptions& options)
+    : workspace(std::make_unique<DvpWorkspace>(root.string(), "COLMAP", "", options.prior_path,
+                                               options.max_image_size, options.Selection())) {
+  run.settings = ResolveRunSettings(options, workspace->HasPriors());
+  run.problems = workspace->ReadProblems(/*min_triangulation_angle_deg=*/1.0);
+  run.order = CacheFriendlyOrder(run.problems);
+  run.images = ImagesOf(run.problems);
+  run.num_scales = options.num_scales;
+  run.schedule = MakeSchedule(run.num_scales, options.geom_consistency, options.num_geom_passes);
+  run.output_type = options.geom_consistency ? MapType::kGeometric : MapType::kPhotometric;
+  views.resize(workspace->GetModel().NumImages());
+  for (int idx : run.images) views[idx] = ReadViewGeometry(*workspace, idx, run.num_scales);
+  resume = std::make_unique<ResumeState>(*workspace, run, options);
+}
+
+void TestRunParts::SaveState(size_t problem_idx, int pass, float depth, int width,
+                             int height) const {
+  const HostImage& size = RefView(problem_idx).scales[run.schedule[pass].scale].gray;
+  if (width == 0) width = size.width;
+  if (height == 0) height = size.height;
+  Plane plane;
+  plane.depth = depth;
+  plane.n = MakeVec3(0, 0, -1);
+  resume->Checkpoints().Save(RefView(problem_idx).name, pass, width, height,
+                             std::vector<Plane>(static_cast<size_t>(width) * height, plane));
+}
+
+bool TestRunParts::HasState(size_t problem_idx, int pass) const {
+  return fs::exists(resume->Checkpoints().StatePath(RefView(problem_idx).name, pass));
+}
+
+void WriteConstantMaps(const DvpWorkspace& workspace, int image_idx, MapType type, float depth) {
+  const Image& image = workspace.GetModel().GetImage(image_idx);
+  const int width = static_cast<int>(image.GetWidth()), height = static_cast<int>(image.GetHeight());
+  const size_t n = static_cast<size_t>(width) * height;
+  workspace.WriteMaps(image_idx, type, width, height, std::vector<float>(n, depth),
+                      std::vector<Vec3>(n, MakeVec3(0, 0, -1)));
 }
 
 }  // namespace testing
