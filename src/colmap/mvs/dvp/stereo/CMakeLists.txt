@@ -22,6 +22,7 @@ add_library(colmap_dvp_stereo STATIC
   stereo_run.h stereo_run.cc
   # The parts of a run that the controller orchestrates.
   resume_state.h resume_state.cc
+  view_store.h view_store.cc
   pass_problem_builder.h pass_problem_builder.cc
   patch_match_controller.h patch_match_controller.cc sharded_pass.cc)
 target_include_directories(colmap_dvp_stereo PUBLIC "${PROJECT_SOURCE_DIR}/src")
@@ -50,7 +51,7 @@ if(DVP_TESTS_ENABLED)
     LINK_LIBS colmap_dvp_stereo colmap_scene colmap_dvp_util_testing)
   # The parts of a run, each on the workspace without the kernel.
   dvp_add_test(dvp_stereo_run_parts_test
-    SRCS resume_state_test.cc
+    SRCS resume_state_test.cc view_store_test.cc
     LINK_LIBS colmap_dvp_stereo_testing)
   dvp_add_test(dvp_patch_match_test
     SRCS patch_match_controller_test.cc

@@ -12,7 +12,6 @@
 #include <utility>
 
 #include "colmap/mvs/dvp/kernel/fitted_normals.h"
-#include "colmap/mvs/dvp/stereo/image_pyramid.h"
 #include "colmap/mvs/dvp/stereo/problem_order.h"
 #include "colmap/mvs/dvp/stereo/work_queue.h"
 #include "colmap/util/logging.h"
@@ -26,10 +25,6 @@ namespace {
 
 // COLMAP's patch_match_stereo default.
 constexpr double kMinTriangulationAngleDeg = 1.0;
-// cache_size is shared by image pyramids with the prior's maps and, the
-// rest, source depths (a quarter of a pyramid's bytes per image and scale).
-constexpr double kViewCacheShare = 0.75;
-
 // Hands the heap pages that a problem freed back to the system. glibc keeps
 // them otherwise: a 200-image run held 45 MB of RSS for a live heap that
 // peaked at 12 MB (heaptrack), and the excess grew with the problems of the
@@ -38,12 +33,6 @@ void ReturnFreedMemory() {
 #ifdef __GLIBC__
   malloc_trim(0);
 #endif
-}
-
-size_t ViewBytes(const ViewInfo& view) {
-  size_t floats = view.labels.data.size() + view.prior_depth.data.size();
-  for (const ImageScale& scale : view.scales) floats += scale.gray.data.size();
-  return floats * sizeof(float);
 }
 
 double SecondsSince(std::chrono::steady_clock::time_point start) {
@@ -90,16 +79,6 @@ void CheckReferenceSize(const DvpWorkspace& workspace, int image_idx) {
 }
 
 }  // namespace
-
-HostImage DvpPatchMatchController::DepthImage(const std::vector<Plane>& planes, int width,
-                                              int height) {
-  HostImage depth;
-  depth.width = width;
-  depth.height = height;
-  depth.data.resize(planes.size());
-  for (size_t k = 0; k < planes.size(); ++k) depth.data[k] = planes[k].depth;
-  return depth;
-}
 
 DvpPatchMatchController::DvpPatchMatchController(const DvpPatchMatchOptions& options,
                                                  std::string workspace_path,
@@ -150,7 +129,7 @@ DvpRunSummary DvpPatchMatchController::RunAllPasses(std::chrono::steady_clock::t
   // workspace resumes without touching a GPU.
   CreateWorkers();
   ReadViews();
-  summary_.resumed_from_pass = resume_->PlanResume(views_);
+  summary_.resumed_from_pass = resume_->PlanResume(views_->Geometries());
   summary_.num_skipped = resume_->NumFinished();
   LOG(INFO) << "dvp_patch_match_stereo: " << run_.problems.size() << " problems ("
             << summary_.num_skipped << " already done), " << run_.num_scales
@@ -158,7 +137,7 @@ DvpRunSummary DvpPatchMatchController::RunAllPasses(std::chrono::steady_clock::t
   RunSchedule();
   VerifyOutputs();
   resume_->Checkpoints().RemoveAll();
-  summary_.num_image_loads = view_pixels_->NumLoads();
+  summary_.num_image_loads = views_->NumImageLoads();
   summary_.seconds = SecondsSince(start);
   LOG(INFO) << StringPrintf(
       "dvp_patch_match_stereo finished %d problems in %.1f s (%d image reads for %zu images: "
@@ -232,60 +211,16 @@ void DvpPatchMatchController::ChooseNumScales() {
   summary_.num_scales = run_.num_scales;
 }
 
-// What each image keeps in memory for the whole run is its geometry; its
-// pixels and source depths come through caches of cache_size GB.
+// The image cache, and the preparation of a pass's problems that reads it
+// and the resume state.
 void DvpPatchMatchController::ReadViews() {
-  const size_t num_images = workspace_->GetModel().NumImages();
-  problem_of_image_.assign(num_images, -1);
-  for (size_t i = 0; i < run_.problems.size(); ++i) {
-    problem_of_image_[run_.problems[i].ref_image_idx] = static_cast<int>(i);
-  }
-  views_.assign(num_images, ViewInfo());
-  for (int idx : run_.images) views_[idx] = ReadViewGeometry(*workspace_, idx, run_.num_scales);
-  const double bytes = options_.cache_size * 1024.0 * 1024.0 * 1024.0;
-  view_pixels_ = std::make_unique<ViewCache>(
-      static_cast<size_t>(kViewCacheShare * bytes),
-      [this](const int& idx) { return LoadViewPixels(idx); }, &ViewBytes);
-  source_depths_ = std::make_unique<SourceDepthCache>(
-      static_cast<size_t>((1.0 - kViewCacheShare) * bytes),
-      [this](const DepthKey& key) { return LoadSourceDepth(key); },
-      [](const HostImage& depth) { return depth.data.size() * sizeof(float); });
+  views_ = std::make_unique<ViewStore>(*workspace_, run_, *resume_, options_.cache_size);
   builder_ = std::make_unique<PassProblemBuilder>(
-      run_.settings, workspace_->GetModel().DepthRanges(), run_.num_scales, view_pixels_.get(),
-      source_depths_.get(), [this](size_t problem_idx, const Pass& pass) {
-        return resume_->PlanesBefore(views_[run_.problems[problem_idx].ref_image_idx], pass);
+      run_.settings, workspace_->GetModel().DepthRanges(), run_.num_scales, views_->Pixels(),
+      views_->SourceDepths(), [this](size_t problem_idx, const Pass& pass) {
+        const int ref = run_.problems[problem_idx].ref_image_idx;
+        return resume_->PlanesBefore(views_->Geometry(ref), pass);
       });
-}
-
-// An image's pyramid, and the prior's maps when it is a reference and the
-// options use them.
-ViewInfo DvpPatchMatchController::LoadViewPixels(int image_idx) const {
-  ViewInfo v = ReadView(*workspace_, image_idx, run_.num_scales);
-  if (problem_of_image_[image_idx] < 0) return v;
-  if (run_.settings.reads_labels) v.labels = workspace_->ReadLabels(image_idx);
-  if (run_.settings.reads_prior_depth) v.prior_depth = workspace_->ReadPriorDepth(image_idx);
-  return v;
-}
-
-// An image's depth as pass key.first reads it, at that pass's scale: the
-// final depth of a problem finished before the run, else the unfiltered
-// depth its problem left after the pass before; empty for images that are
-// no problem's reference and in a run's first pass.
-HostImage DvpPatchMatchController::LoadSourceDepth(const DepthKey& key) const {
-  const auto [pass_index, image_idx] = key;
-  const int problem = problem_of_image_[image_idx];
-  if (problem < 0) return HostImage();
-  const std::vector<Pass>& schedule = run_.schedule;
-  const HostImage& size = views_[image_idx].scales[schedule[pass_index].scale].gray;
-  if (resume_->DoneBefore(problem)) {
-    return ResampleNearest(workspace_->ReadDepthMap(image_idx, run_.output_type), size.width,
-                           size.height);
-  }
-  if (pass_index == 0) return HostImage();
-  const HostImage& before = views_[image_idx].scales[schedule[pass_index - 1].scale].gray;
-  const HostImage depth = DepthImage(resume_->PlanesBefore(views_[image_idx], schedule[pass_index]),
-                                     before.width, before.height);
-  return depth.width == size.width ? depth : ResampleNearest(depth, size.width, size.height);
 }
 
 void DvpPatchMatchController::RunSchedule() {
@@ -293,7 +228,7 @@ void DvpPatchMatchController::RunSchedule() {
   for (const Pass& pass : run_.schedule) {
     if (pass.index < resume_->FirstPass()) continue;
     RunPass(pass);
-    source_depths_->EraseIf([&](const DepthKey& key) { return key.first <= pass.index; });
+    views_->ForgetSourceDepthsUpTo(pass.index);
     // Every problem has finished this pass: nothing reads the one before.
     resume_->RemoveStates(pass.index - 1, all);
   }
@@ -315,7 +250,7 @@ void DvpPatchMatchController::RunPass(const Pass& pass) {
 bool DvpPatchMatchController::ResumeProblem(size_t problem_idx, const Pass& pass) {
   if (summary_.resumed_from_pass != pass.index) return false;
   const int r = run_.problems[problem_idx].ref_image_idx;
-  if (!resume_->FinishedBeforeInterruption(problem_idx, views_[r], pass)) return false;
+  if (!resume_->FinishedBeforeInterruption(problem_idx, views_->Geometry(r), pass)) return false;
   std::lock_guard<std::mutex> lock(log_mutex_);
   LOG(INFO) << StringPrintf("[scale %d/%d, %s] %s: finished before the interruption",
                             run_.num_scales - pass.scale, run_.num_scales, pass.name,
@@ -391,7 +326,7 @@ void DvpPatchMatchController::LogPass(size_t worker, size_t problem_idx, const P
   }
   for (float d : result.filtered_depth) num_valid += d > 0;
   const StereoProblem& problem = run_.problems[problem_idx];
-  const ViewInfo& ref = views_[problem.ref_image_idx];
+  const ViewInfo& ref = views_->Geometry(problem.ref_image_idx);
   const HostImage& gray = ref.scales[pass.scale].gray;
   std::lock_guard<std::mutex> lock(log_mutex_);
   const double n = static_cast<double>(result.planes.size());

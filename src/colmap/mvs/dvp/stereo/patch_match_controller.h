@@ -7,14 +7,9 @@
 // PassCheckpoints.
 //
 // The parts it runs: the schedule (schedule.h), the resume state of a run
-// killed part way (resume_state.h) and a problem's inputs for a pass
+// killed part way (resume_state.h), the images through caches bounded by
+// cache_size (view_store.h) and a problem's inputs for a pass
 // (pass_problem_builder.h).
-//
-// Host memory: a pass reads its own planes and its sources' depths of the
-// pass before from the resume state's files on disk, and the image
-// pyramids and prior maps through caches bounded by cache_size; only the
-// problems in flight hold more. So memory does not grow with the number of
-// images.
 #pragma once
 
 #include <chrono>
@@ -30,7 +25,7 @@
 #include "colmap/mvs/dvp/stereo/resume_state.h"
 #include "colmap/mvs/dvp/stereo/schedule.h"
 #include "colmap/mvs/dvp/stereo/stereo_run.h"
-#include "colmap/mvs/dvp/stereo/views.h"
+#include "colmap/mvs/dvp/stereo/view_store.h"
 #include "colmap/mvs/dvp/stereo/workers.h"
 #include "colmap/mvs/dvp/stereo/workspace.h"
 
@@ -49,12 +44,7 @@ class DvpPatchMatchController {
   DvpRunSummary Run();
 
  private:
-  // A pass of the schedule (schedule.h); what the source-depth cache is
-  // keyed by (pass_problem_builder.h).
-  using Pass = SchedulePass;
-  using DepthKey = SourceDepthKey;
-  // The unfiltered depths of planes, as a source depth image.
-  static HostImage DepthImage(const std::vector<Plane>& planes, int width, int height);
+  using Pass = SchedulePass;  // schedule.h
 
   void ReadWorkspace();
   void ResolveSettings();
@@ -63,8 +53,6 @@ class DvpPatchMatchController {
   DvpRunSummary RunAllPasses(std::chrono::steady_clock::time_point start);
   void CreateWorkers();
   void ReadViews();
-  ViewInfo LoadViewPixels(int image_idx) const;
-  HostImage LoadSourceDepth(const DepthKey& key) const;
   void RunSchedule();
   void RunPass(const Pass& pass);
   bool ResumeProblem(size_t problem_idx, const Pass& pass);
@@ -94,12 +82,8 @@ class DvpPatchMatchController {
   StereoRun run_;
   std::vector<bool> selected_;  // the problems this process runs (a shard's, or all)
   std::unique_ptr<ResumeState> resume_;
-  std::vector<int> problem_of_image_;  // image -> its problem, -1: none
-  // Names, poses, sizes and intrinsics per scale; no pixels (view_pixels_).
-  std::vector<ViewInfo> views_;
-  std::unique_ptr<ViewCache> view_pixels_;
-  std::unique_ptr<SourceDepthCache> source_depths_;
-  std::unique_ptr<PassProblemBuilder> builder_;  // reads the caches (ReadViews)
+  std::unique_ptr<ViewStore> views_;             // created once there is work (ReadViews)
+  std::unique_ptr<PassProblemBuilder> builder_;  // reads views_
   std::vector<std::unique_ptr<Backend>> backends_;
   DvpRunSummary summary_;
   std::mutex log_mutex_;
