@@ -24,7 +24,8 @@ add_library(colmap_dvp_stereo STATIC
   resume_state.h resume_state.cc
   view_store.h view_store.cc
   pass_problem_builder.h pass_problem_builder.cc
-  patch_match_controller.h patch_match_controller.cc sharded_pass.cc)
+  sharded_pass_runner.h sharded_pass_runner.cc
+  patch_match_controller.h patch_match_controller.cc)
 target_include_directories(colmap_dvp_stereo PUBLIC "${PROJECT_SOURCE_DIR}/src")
 # The controller knows the priors only through their file format (prior_io).
 target_link_libraries(colmap_dvp_stereo PUBLIC
@@ -51,7 +52,7 @@ if(DVP_TESTS_ENABLED)
     LINK_LIBS colmap_dvp_stereo colmap_scene colmap_dvp_util_testing)
   # The parts of a run, each on the workspace without the kernel.
   dvp_add_test(dvp_stereo_run_parts_test
-    SRCS resume_state_test.cc view_store_test.cc
+    SRCS resume_state_test.cc view_store_test.cc sharded_pass_runner_test.cc
     LINK_LIBS colmap_dvp_stereo_testing)
   dvp_add_test(dvp_patch_match_test
     SRCS patch_match_controller_test.cc

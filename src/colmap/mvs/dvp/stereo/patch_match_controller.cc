@@ -13,6 +13,7 @@
 
 #include "colmap/mvs/dvp/kernel/fitted_normals.h"
 #include "colmap/mvs/dvp/stereo/problem_order.h"
+#include "colmap/mvs/dvp/stereo/sharded_pass_runner.h"
 #include "colmap/mvs/dvp/stereo/work_queue.h"
 #include "colmap/util/logging.h"
 #include "colmap/util/misc.h"
@@ -108,8 +109,7 @@ DvpRunSummary DvpPatchMatchController::Run() {
     return summary_;
   }
   resume_ = std::make_unique<ResumeState>(*workspace_, run_, options_);
-  // A run of one pass checks the final maps only where it needs them
-  // (sharded_pass.cc).
+  // A run of one pass checks the final maps only where it needs them.
   if (options_.pass >= 0) return RunOnePass(start);
   return RunAllPasses(start);
 }
@@ -144,6 +144,20 @@ DvpRunSummary DvpPatchMatchController::RunAllPasses(std::chrono::steady_clock::t
       "more mean that cache_size is smaller than the images a pass reads)",
       summary_.num_problems - summary_.num_skipped, summary_.seconds, summary_.num_image_loads,
       run_.images.size());
+  return summary_;
+}
+
+DvpRunSummary DvpPatchMatchController::RunOnePass(std::chrono::steady_clock::time_point start) {
+  ShardedPassRunner::Steps steps;
+  steps.start_workers = [this] {
+    CreateWorkers();
+    ReadViews();
+  };
+  steps.run_pass = [this](const Pass& pass, const std::vector<bool>& selected) {
+    RunPass(pass, selected);
+  };
+  ShardedPassRunner(options_, *workspace_, run_, resume_.get(), &summary_, std::move(steps))
+      .Run(start);
   return summary_;
 }
 
@@ -188,7 +202,6 @@ void DvpPatchMatchController::ReadProblems() {
     throw std::runtime_error(workspace_->ConfigPath() + " defines no usable problems.");
   }
   for (const StereoProblem& p : problems) CheckReferenceSize(*workspace_, p.ref_image_idx);
-  selected_.assign(problems.size(), true);
   run_.order = CacheFriendlyOrder(problems);
 }
 
@@ -227,7 +240,7 @@ void DvpPatchMatchController::RunSchedule() {
   const std::vector<bool> all(run_.problems.size(), true);
   for (const Pass& pass : run_.schedule) {
     if (pass.index < resume_->FirstPass()) continue;
-    RunPass(pass);
+    RunPass(pass, all);
     views_->ForgetSourceDepthsUpTo(pass.index);
     // Every problem has finished this pass: nothing reads the one before.
     resume_->RemoveStates(pass.index - 1, all);
@@ -236,10 +249,10 @@ void DvpPatchMatchController::RunSchedule() {
 
 // Every problem of a pass reads the states of the pass before, never one of
 // this pass: the order of problems and workers cannot change results.
-void DvpPatchMatchController::RunPass(const Pass& pass) {
+void DvpPatchMatchController::RunPass(const Pass& pass, const std::vector<bool>& selected) {
   RunOnWorkers(run_.order.size(), backends_.size(), [&](size_t worker, size_t k) {
     const size_t i = run_.order[k];
-    if (!selected_[i] || resume_->DoneBefore(i) || ResumeProblem(i, pass)) return;
+    if (!selected[i] || resume_->DoneBefore(i) || ResumeProblem(i, pass)) return;
     ProcessProblem(worker, i, pass);
     ReturnFreedMemory();
   });

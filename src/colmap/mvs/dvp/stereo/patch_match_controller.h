@@ -8,8 +8,9 @@
 //
 // The parts it runs: the schedule (schedule.h), the resume state of a run
 // killed part way (resume_state.h), the images through caches bounded by
-// cache_size (view_store.h) and a problem's inputs for a pass
-// (pass_problem_builder.h).
+// cache_size (view_store.h), a problem's inputs for a pass
+// (pass_problem_builder.h) and a run of one pass of one shard
+// (sharded_pass_runner.h).
 #pragma once
 
 #include <chrono>
@@ -51,10 +52,12 @@ class DvpPatchMatchController {
   void ReadProblems();
   void ChooseNumScales();
   DvpRunSummary RunAllPasses(std::chrono::steady_clock::time_point start);
+  // One pass, of one shard (sharded_pass_runner.h).
+  DvpRunSummary RunOnePass(std::chrono::steady_clock::time_point start);
   void CreateWorkers();
   void ReadViews();
   void RunSchedule();
-  void RunPass(const Pass& pass);
+  void RunPass(const Pass& pass, const std::vector<bool>& selected);
   bool ResumeProblem(size_t problem_idx, const Pass& pass);
   void VerifyOutputs() const;
   void ProcessProblem(size_t worker, size_t problem_idx, const Pass& pass);
@@ -62,15 +65,6 @@ class DvpPatchMatchController {
                          const PassProblem& pp) const;
   void LogPass(size_t worker, size_t problem_idx, const Pass& pass, const KernelParams& params,
                const PassResult& result, double seconds);
-  // One pass, of one shard (sharded_pass.cc).
-  DvpRunSummary RunOnePass(std::chrono::steady_clock::time_point start);
-  void SelectProblems();
-  bool PlanOnePass(const Pass& pass);
-  bool AllSelectedFinished() const;
-  bool HasStateAfter(size_t problem_idx, int pass) const;
-  void CheckStatesFor(const Pass& previous) const;
-  void VerifyPassOutputs(const Pass& pass) const;
-  void EndRunIfComplete();
 
   const DvpPatchMatchOptions options_;
   const std::string workspace_path_;
@@ -80,7 +74,6 @@ class DvpPatchMatchController {
 
   std::unique_ptr<DvpWorkspace> workspace_;
   StereoRun run_;
-  std::vector<bool> selected_;  // the problems this process runs (a shard's, or all)
   std::unique_ptr<ResumeState> resume_;
   std::unique_ptr<ViewStore> views_;             // created once there is work (ReadViews)
   std::unique_ptr<PassProblemBuilder> builder_;  // reads views_

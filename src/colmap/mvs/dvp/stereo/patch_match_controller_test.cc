@@ -613,7 +613,7 @@ TEST_F(DvpPatchMatchTest, DeviceFaultsNameTheImageAndTheFixAndARerunResumes) {
 INSTANTIATE_TEST_SUITE_P(GpuIndex, DvpMultiWorkerTest, ::testing::Values("0,0", "0,1"),
                          [](const auto& info) { return std::string(info.param[2] == '0' ? "TwoWorkersOneGpu" : "TwoGpus"); });
 
-// Issue #18 (sharded_pass.cc): the passes of a schedule run one at a time,
+// Issue #18 (sharded_pass_runner.h): the passes of a schedule run one at a time,
 // each in shards, in any order of the shards, write the maps of a single
 // run byte for byte, and leave no states behind.
 class DvpShardedPassTest : public DvpPatchMatchTest {

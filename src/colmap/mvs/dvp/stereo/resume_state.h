@@ -56,7 +56,7 @@ class ResumeState {
   int FirstPass() const { return first_pass_; }
   bool DoneBefore(size_t problem_idx) const { return done_before_[problem_idx]; }
 
-  // The steps of a sharded pass's plan (sharded_pass.cc).
+  // The steps of a sharded pass's plan (sharded_pass_runner.h).
   void ReadDoneBeforeFrom(const std::string& manifest);
   // What the run of `manifest` (another one) finished is of its options:
   // only what it found done stays finished.
