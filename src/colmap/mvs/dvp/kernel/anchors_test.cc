@@ -10,52 +10,7 @@ namespace mvs {
 namespace dvp {
 namespace {
 
-// Host buffers behind a PassContext of one reference and two sources.
-struct HostContext : testing::PlaneScene {
-  HostContext(int w, int h, const testing::TexturedPlane& plane)
-      : PlaneScene(plane, w, h, {MakeVec3(-0.25f, 0, 0), MakeVec3(0.25f, 0, 0)}) {
-    const size_t n = static_cast<size_t>(w) * h;
-    planes.assign(n, Plane());
-    for (auto& p : planes) p.depth = 2.0f;  // the true depth of the default plane
-    costs.assign(n, 0.1f);
-    masks.assign(n, 0b11u);
-    reliable.assign(n, 1);
-    anchors.assign(n * 2 * kNumAnchors, 0);
-    anchor_masks.assign(n * kNumAnchors, 0);
-    num_anchors.assign(n, 0);
-    anchor_planes.assign(n, Plane());
-    ctx.state.planes = planes.data();
-    ctx.state.costs = costs.data();
-    ctx.state.view_masks = masks.data();
-    ctx.state.reliable = reliable.data();
-    ctx.state.anchors = anchors.data();
-    ctx.state.anchor_masks = anchor_masks.data();
-    ctx.state.num_anchors = num_anchors.data();
-    ctx.state.anchor_planes = anchor_planes.data();
-    ctx.params.depth_min = 0.5f;
-    ctx.params.depth_max = 10.0f;
-    ctx.params.anchor_max_radius = 60;
-  }
-  // The prior's areas: label(x, y) per pixel; where unreliable(x, y), the
-  // pixel is unreliable.
-  template <typename Label, typename Unreliable>
-  void SetAreas(const Label& label, const Unreliable& unreliable) {
-    labels.resize(reliable.size());
-    for (int y = 0; y < height; ++y)
-      for (int x = 0; x < width; ++x) {
-        labels[y * width + x] = label(x, y);
-        if (unreliable(x, y)) reliable[y * width + x] = 0;
-      }
-    ctx.state.labels = labels.data();
-  }
-  // The column of anchor a of pixel idx.
-  int AnchorX(int idx, int a) const { return anchors[idx * 2 * kNumAnchors + 2 * a]; }
-  std::vector<Plane> planes, anchor_planes;
-  std::vector<float> costs, labels;
-  std::vector<uint32_t> masks, anchor_masks;
-  std::vector<uint8_t> reliable, num_anchors;
-  std::vector<int16_t> anchors;
-};
+using testing::HostContext;
 
 TEST(ClassifyReliable, TexturedAtTrueDepthIsReliableTexturelessIsNot) {
   testing::TexturedPlane plane;

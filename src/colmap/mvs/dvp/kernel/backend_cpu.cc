@@ -18,20 +18,6 @@ namespace mvs {
 namespace dvp {
 namespace {
 
-// A copy of `image` with its last column and row replicated once, the
-// layout PatchCostOfSamples samples without clamping (GatherBilinearPixels).
-ImageView PadImage(const HostImage& image, std::vector<float>* padded) {
-  const int w = image.width, h = image.height, stride = w + 1;
-  padded->resize(static_cast<size_t>(stride) * (h + 1));
-  for (int y = 0; y <= h; ++y) {
-    const float* row = image.data.data() + static_cast<size_t>(y < h ? y : h - 1) * w;
-    float* out = padded->data() + static_cast<size_t>(y) * stride;
-    std::copy(row, row + w, out);
-    out[w] = row[w - 1];
-  }
-  return ImageView{padded->data(), w, h};
-}
-
 class CpuExecutor {
  public:
   CpuExecutor(const PassProblem& problem, int num_threads) : num_threads_(num_threads) {
@@ -113,15 +99,15 @@ class CpuExecutor {
     depth_.assign(n, 0);
   }
 
-  // The sources' views over the problem's images, with their padded copies.
+  // The sources' views over the problem's images, with their bilinear quads.
   void BindSources(const std::vector<PassSource>& sources) {
     views_.resize(sources.size());
-    padded_images_.resize(sources.size());
+    bilinear_quads_.resize(sources.size());
     for (size_t j = 0; j < sources.size(); ++j) {
       const PassSource& s = sources[j];
       SourceView& v = views_[j];
       v.image = ImageView{s.image->data.data(), s.image->width, s.image->height};
-      v.padded_image = PadImage(*s.image, &padded_images_[j]);
+      v.bilinear_quads = MakeBilinearQuads(v.image, &bilinear_quads_[j]);
       v.K = s.K;
       v.src_from_ref = s.src_from_ref;
       v.ref_from_src = s.ref_from_src;
@@ -179,7 +165,7 @@ class CpuExecutor {
   std::vector<Plane> anchor_planes_;
   std::vector<float> depth_;
   std::vector<SourceView> views_;
-  std::vector<std::vector<float>> padded_images_;
+  std::vector<std::vector<float>> bilinear_quads_;
   PassContext ctx_;
 };
 

@@ -80,6 +80,14 @@ DVP_OPTION(int, min_anchors, 4, 1, kNumAnchors, "",
            "anchors an unreliable pixel needs to be deformable (ours; APD's \"more than 3\"; "
            "3 scored higher on `medium`, at 480 px and on the GPU with "
            "`anchor_outside_source 1`, see the benchmark)")
+// Ours, for speed: each anchor patch is a full cost evaluation per
+// hypothesis and view, most of a deformable pixel's work. Half of them
+// scored as well as all on both CPU suites (benchmark/RESULTS.md, 21
+// December); the search still looks in all eight sectors, so min_anchors
+// and the anchor plane are the paper's.
+DVP_OPTION(int, cost_anchors, 4, 1, kNumAnchors, "",
+           "ours: the anchors the deformable cost averages over, every k-th of a pixel's "
+           "anchors, k = ceil(anchors / cost_anchors); 8 (all): the paper's")
 // The controller fills in half the long side per scale.
 DVP_OPTION(int, anchor_max_radius, -1, kNoLimit, kNoLimit, "px",
            "how far the anchor search reaches, at the current scale; <= 0: half the long side")

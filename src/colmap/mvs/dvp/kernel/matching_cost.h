@@ -19,6 +19,12 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
+
+#if !defined(__CUDACC__) && defined(__SSE2__)
+#include <emmintrin.h>
+#include <xmmintrin.h>
+#endif
 
 #include "colmap/mvs/dvp/kernel/pixel_math.h"
 #include "colmap/mvs/dvp/kernel/prior_surface.h"
@@ -248,40 +254,76 @@ DVP_HD float PatchCostRecomputed(const PatchSampling& sampling, const RefPatch& 
 }
 
 #if DVP_STORE_REF_SAMPLES
+// The CPU backend's copy of a source image for the stored-sample cost: at
+// pixel (x, y), the four pixels SampleBilinear reads for a sample whose top
+// left pixel it is (BilinearMix's order: (x, y), (x + 1, y), (x, y + 1),
+// (x + 1, y + 1)), the last column and row standing in for the clamped
+// ones. One 16-byte load then replaces a sample's four scalar gathers,
+// which were a quarter of the cost's time. ImageView's data points to
+// 4 * width * height floats.
+inline ImageView MakeBilinearQuads(const ImageView& image, std::vector<float>* quads) {
+  const int w = image.width, h = image.height;
+  quads->resize(4 * static_cast<size_t>(w) * h);
+  float* q = quads->data();
+  for (int y = 0; y < h; ++y) {
+    const int y1 = y + 1 < h ? y + 1 : y;
+    for (int x = 0; x < w; ++x, q += 4) {
+      const int x1 = x + 1 < w ? x + 1 : x;
+      q[0] = At(image, x, y);
+      q[1] = At(image, x1, y);
+      q[2] = At(image, x, y1);
+      q[3] = At(image, x1, y1);
+    }
+  }
+  return ImageView{quads->data(), w, h};
+}
+
 // SampleBilinear's four pixels of each of the n samples at (su, sv), all
 // inside the image, into a, b, c, d (BilinearMix's order); su and sv become
-// the fractions from the top left pixel. A `padded` image's rows are
-// width + 1 floats apart, each followed by a copy of its last pixel, and a
-// copy of the last row follows (PadImage, CPU backend): the copies stand in
-// for SampleBilinear's clamping, the same four values without a test.
-inline void GatherBilinearPixels(const ImageView& src, bool padded, int n, float* su, float* sv,
+// the fractions from the top left pixel. `quads`: src is MakeBilinearQuads's
+// layout (CPU backend), else a plain image whose last column and row clamp.
+inline void GatherBilinearPixels(const ImageView& src, bool quads, int n, float* su, float* sv,
                                  float* a, float* b, float* c, float* d) {
   alignas(16) int top_left[kMaxPatchSamples];
-  const int stride = padded ? src.width + 1 : src.width;
-  if (padded) {
+  if (quads) {
     for (int k = 0; k < n; ++k) {
       const int x0 = static_cast<int>(su[k]);
       const int y0 = static_cast<int>(sv[k]);
-      top_left[k] = y0 * stride + x0;
+      top_left[k] = 4 * (y0 * src.width + x0);
       su[k] -= static_cast<float>(x0);
       sv[k] -= static_cast<float>(y0);
     }
-    for (int k = 0; k < n; ++k) {  // the gathers, the one part left scalar
+#if defined(__SSE2__)
+    static_assert(kSampleLanes == 4, "one transpose a group");
+    for (int k = 0; k < n; k += kSampleLanes) {  // n is whole groups
+      __m128 q0 = _mm_loadu_ps(src.data + top_left[k]);
+      __m128 q1 = _mm_loadu_ps(src.data + top_left[k + 1]);
+      __m128 q2 = _mm_loadu_ps(src.data + top_left[k + 2]);
+      __m128 q3 = _mm_loadu_ps(src.data + top_left[k + 3]);
+      _MM_TRANSPOSE4_PS(q0, q1, q2, q3);
+      _mm_store_ps(a + k, q0);
+      _mm_store_ps(b + k, q1);
+      _mm_store_ps(c + k, q2);
+      _mm_store_ps(d + k, q3);
+    }
+#else
+    for (int k = 0; k < n; ++k) {
       const float* p = src.data + top_left[k];
       a[k] = p[0];
       b[k] = p[1];
-      c[k] = p[stride];
-      d[k] = p[stride + 1];
+      c[k] = p[2];
+      d[k] = p[3];
     }
+#endif
     return;
   }
   alignas(16) int right[kMaxPatchSamples], down[kMaxPatchSamples];
   for (int k = 0; k < n; ++k) {
     const int x0 = static_cast<int>(su[k]);
     const int y0 = static_cast<int>(sv[k]);
-    top_left[k] = y0 * stride + x0;
+    top_left[k] = y0 * src.width + x0;
     right[k] = x0 + 1 < src.width ? 1 : 0;  // 0 on the last column or row
-    down[k] = y0 + 1 < src.height ? stride : 0;
+    down[k] = y0 + 1 < src.height ? src.width : 0;
     su[k] -= static_cast<float>(x0);
     sv[k] -= static_cast<float>(y0);
   }
@@ -299,7 +341,7 @@ inline void GatherBilinearPixels(const ImageView& src, bool padded, int n, float
 // the compiler vectorises them, and the same sums in the same order (the
 // padding adds zeros).
 inline float PatchCostOfSamples(const RefPatch& patch, const RefSamples& rs, const ImageView& src,
-                                bool padded, const Homography& H) {
+                                bool quads, const Homography& H) {
   if (!patch.valid) return kMaxCost;
   // Whole groups: the compiler knows the loops need no remainder.
   const int n = rs.padded / kSampleLanes * kSampleLanes;
@@ -320,7 +362,7 @@ inline float PatchCostOfSamples(const RefPatch& patch, const RefSamples& rs, con
   if (outside) return kMaxCost;
   alignas(16) float a[kMaxPatchSamples], b[kMaxPatchSamples], c[kMaxPatchSamples],
       d[kMaxPatchSamples];
-  GatherBilinearPixels(src, padded, n, su, sv, a, b, c, d);
+  GatherBilinearPixels(src, quads, n, su, sv, a, b, c, d);
   alignas(16) float ws[kMaxPatchSamples], wss[kMaxPatchSamples], wrs[kMaxPatchSamples];
   for (int k = 0; k < n; ++k) {
     const float s = BilinearMix(su[k], sv[k], a[k], b[k], c[k], d[k]);
@@ -340,11 +382,11 @@ inline float PatchCostOfSamples(const RefPatch& patch, const RefSamples& rs, con
 
 // 1 - NCC of the reference patch against the source image, warped by H.
 // Returns kMaxCost when the patch has no texture or leaves the source image.
-// `padded`: src has GatherBilinearPixels's padded layout (host only).
+// `quads`: src is MakeBilinearQuads's layout (host only).
 DVP_HD float PatchCost(const PatchSampling& sampling, const RefPatch& patch, const ImageView& src,
-                       const Homography& H, bool padded = false) {
+                       const Homography& H, bool quads = false) {
 #if DVP_STORE_REF_SAMPLES
-  return PatchCostOfSamples(patch, patch.samples, src, padded, H);
+  return PatchCostOfSamples(patch, patch.samples, src, quads, H);
 #else
   return PatchCostRecomputed(sampling, patch, src, H);
 #endif

@@ -96,7 +96,8 @@ TEST(GatherRefPatch, LabelsConfineThePatchToItsArea) {
 // The host's PatchCost reads the samples stored at gather time; the GPU's
 // re-reads and reweighs them. They must agree to the bit, on patches that
 // the labels and the prior surface thin out, at the image border, and
-// warped partly out of the source, from plain and padded source images.
+// warped partly out of the source, from plain source images and their
+// bilinear quads.
 TEST(PatchCost, StoredSamplesCostWhatRecomputedSamplesCost) {
   const int w = 48, h = 40;
   std::vector<float> image(w * h), labels(w * h), prior(w * h);
@@ -109,12 +110,9 @@ TEST(PatchCost, StoredSamplesCostWhatRecomputedSamplesCost) {
   const ImageView ref{image.data(), w, h};
   std::vector<float> src_data(image.rbegin(), image.rend());
   const ImageView src{src_data.data(), w, h};
-  // The CPU backend's layout of the same source: last column and row repeated.
-  std::vector<float> padded_data((w + 1) * (h + 1));
-  for (int y = 0; y <= h; ++y)
-    for (int x = 0; x <= w; ++x)
-      padded_data[y * (w + 1) + x] = src_data[(y < h ? y : h - 1) * w + (x < w ? x : w - 1)];
-  const ImageView padded{padded_data.data(), w, h};
+  // The CPU backend's layout of the same source.
+  std::vector<float> quad_data;
+  const ImageView quads = MakeBilinearQuads(src, &quad_data);
   const Intrinsics K = testing::TestIntrinsics(w, h);
   int compared = 0, finite = 0;
   for (int trial = 0; trial < 400; ++trial) {
@@ -134,7 +132,7 @@ TEST(PatchCost, StoredSamplesCostWhatRecomputedSamplesCost) {
     const float stored = PatchCost(sampling, patch, src, H);
     const float recomputed = PatchCostRecomputed(sampling, patch, src, H);
     ASSERT_EQ(stored, recomputed) << "trial " << trial;
-    ASSERT_EQ(PatchCost(sampling, patch, padded, H, true), recomputed) << "trial " << trial;
+    ASSERT_EQ(PatchCost(sampling, patch, quads, H, true), recomputed) << "trial " << trial;
     ++compared;
     finite += stored < kMaxCost;
   }

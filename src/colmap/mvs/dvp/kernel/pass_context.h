@@ -23,10 +23,10 @@ constexpr int kNumPropagationCandidates = 8;
 
 struct SourceView {
   ImageView image;
-  // The CPU backend's copy of `image` in the padded layout that its
-  // PatchCost samples without clamping (GatherBilinearPixels); data ==
-  // nullptr: none (the CUDA backend).
-  ImageView padded_image;
+  // The CPU backend's copy of `image` in the layout its PatchCost samples
+  // with one load a sample and without clamping (MakeBilinearQuads);
+  // data == nullptr: none (the CUDA backend).
+  ImageView bilinear_quads;
   Intrinsics K;
   Rigid src_from_ref;
   Rigid ref_from_src;
@@ -152,8 +152,8 @@ constexpr int kMaxAnchorCoordinate = 32767;
 DVP_HD float SourcePatchCost(const PatchSampling& sampling, const RefPatch& patch,
                              const SourceView& view, const Homography& H) {
 #if DVP_STORE_REF_SAMPLES
-  if (view.padded_image.data != nullptr) {
-    return PatchCost(sampling, patch, view.padded_image, H, true);
+  if (view.bilinear_quads.data != nullptr) {
+    return PatchCost(sampling, patch, view.bilinear_quads, H, true);
   }
 #endif
   return PatchCost(sampling, patch, view.image, H);

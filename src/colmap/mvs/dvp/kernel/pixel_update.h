@@ -60,7 +60,8 @@ DVP_HD void GatherPatchSet(const PassContext& ctx, int x, int y, const Plane& cu
                  LabelAt(ctx, x, y));
   const int16_t* anchors = ctx.state.anchors + AnchorCoordinatesOffset(idx);
   ps->num_anchors = 0;
-  for (int a = 0; a < num_anchors; ++a) {
+  const int stride = (num_anchors + p.cost_anchors - 1) / p.cost_anchors;
+  for (int a = 0; a < num_anchors; a += stride) {
     RefPatch& patch = ps->anchors[ps->num_anchors];
     GatherRefPatch(ps->sampling, anchors[2 * a], anchors[2 * a + 1], p.window_radius,
                    p.anchor_patch_step, &patch);

@@ -41,6 +41,7 @@ void ApplyPaperConfiguration(RunSettings* s) {
   s->kernel.planar_prior_weight = 0.0f;
   s->kernel.depth_range_from_prior = false;
   s->kernel.depth_fitted_normals = false;
+  s->kernel.cost_anchors = kNumAnchors;
   s->kernel.filter_min_num_consistent = kPaperFilterMinConsistentViews;
   s->kernel.filter_max_cost = kPaperFilterMaxCost;
 }

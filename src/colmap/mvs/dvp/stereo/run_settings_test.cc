@@ -123,6 +123,8 @@ TEST(RunSettings, PaperConfigurationTurnsOurComponentsOff) {
   EXPECT_EQ(s.kernel.filter_min_num_consistent, kPaperFilterMinConsistentViews);
   EXPECT_EQ(s.kernel.filter_max_cost, kPaperFilterMaxCost);
   EXPECT_NE(options.kernel.filter_max_cost, kPaperFilterMaxCost);
+  EXPECT_EQ(s.kernel.cost_anchors, kNumAnchors);  // every anchor, as the paper
+  EXPECT_NE(options.kernel.cost_anchors, kNumAnchors);
   EXPECT_FALSE(s.init_from_prior_depth || s.reads_prior_depth);
   // The paper's own components stay as the options say.
   EXPECT_TRUE(s.kernel.edge_aligned_anchors && s.kernel.visibility_aware_anchors);
