@@ -279,11 +279,7 @@ void DvpPatchMatchController::VerifyOutputs() const {
     for (size_t i = 0; i < run_.problems.size(); ++i) {
       if (resume_->DoneBefore(i) && MapTypeOf(pass) != run_.output_type) continue;
       const int r = run_.problems[i].ref_image_idx;
-      const std::string why = workspace_->CheckMaps(r, MapTypeOf(pass));
-      if (!why.empty()) {
-        throw std::runtime_error("An output of this run did not reach the disk intact: " + why +
-                                 ". Is the disk full? Rerun to recompute it.");
-      }
+      ThrowIfOutputBroken(workspace_->CheckMaps(r, MapTypeOf(pass)));
     }
   }
 }

@@ -179,10 +179,7 @@ void ShardedPassRunner::VerifyPassOutputs(const SchedulePass& pass) const {
     const bool final_pass = pass.index == run_.schedule.back().index;
     std::string why = final_pass || ExistsFile(state) ? "" : state + " is missing";
     if (why.empty() && pass.write_maps) why = workspace_.CheckMaps(r, MapTypeOf(pass));
-    if (!why.empty()) {
-      throw std::runtime_error("An output of this run did not reach the disk intact: " + why +
-                               ". Is the disk full? Rerun to recompute it.");
-    }
+    ThrowIfOutputBroken(why);
   }
 }
 

@@ -240,6 +240,12 @@ void DvpWorkspace::WriteMaps(int image_idx, MapType type, int width, int height,
   }
 }
 
+void ThrowIfOutputBroken(const std::string& why) {
+  if (why.empty()) return;
+  throw std::runtime_error("An output of this run did not reach the disk intact: " + why +
+                           ". Is the disk full? Rerun to recompute it.");
+}
+
 }  // namespace dvp
 }  // namespace mvs
 }  // namespace colmap

@@ -96,6 +96,11 @@ class DvpWorkspace {
   std::vector<std::pair<int, int>> original_sizes_;
 };
 
+// Throws, naming what failed, when `why` (CheckMaps's answer, or another
+// output's) says an output of this run is not on the disk intact; a run
+// that ends as a success has read back every output it wrote.
+void ThrowIfOutputBroken(const std::string& why);
+
 }  // namespace dvp
 }  // namespace mvs
 }  // namespace colmap
