@@ -1,7 +1,7 @@
 # The DVP PatchMatch kernel: shared per-pixel code (*.h, __host__
 # __device__) and the CPU and CUDA backends. It includes nothing from
 # COLMAP; the host side is in stereo/.
-set(_kernel_sources kernel_params.inc backend.h backend.cc backend_cpu.cc device_memory.h
+set(_kernel_sources kernel_params.inc backend.h backend.cc backend_cpu.cc cpu_isa.h device_memory.h
                     device_memory.cc fitted_normals.h fitted_normals.cc)
 if(DVP_CUDA_ENABLED)
   list(APPEND _kernel_sources backend_cuda.cu)
@@ -10,6 +10,12 @@ else()
 endif()
 add_library(colmap_dvp_kernel STATIC ${_kernel_sources})
 target_include_directories(colmap_dvp_kernel PUBLIC "${PROJECT_SOURCE_DIR}/src")
+# The CPU backend's AVX2 loops hold their own build of the per-pixel code
+# only where it is inlined into them (`flatten`, backend_cpu.cc); GCC's
+# IPA-SRA clones escape flatten and would stay baseline, out of line.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(backend_cpu.cc PROPERTIES COMPILE_OPTIONS -fno-ipa-sra)
+endif()
 find_package(OpenMP REQUIRED)
 target_link_libraries(colmap_dvp_kernel PRIVATE OpenMP::OpenMP_CXX)
 if(DVP_CUDA_ENABLED)

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "colmap/mvs/dvp/kernel/cpu_isa.h"
 #include "colmap/mvs/dvp/kernel/pass_context.h"
 
 namespace colmap {
@@ -92,7 +93,10 @@ class Backend {
   virtual PassResult RunPass(const PassProblem& problem) = 0;
 };
 
+// The CPU backend's loops for the widest instruction set this CPU has
+// (DetectCpuIsa), or for `isa` (std::invalid_argument where it cannot run).
 std::unique_ptr<Backend> CreateCpuBackend(int num_threads);
+std::unique_ptr<Backend> CreateCpuBackend(int num_threads, CpuIsa isa);
 
 // Number of usable CUDA devices; 0 when built without CUDA or none present.
 int NumCudaDevices();

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "colmap/mvs/dvp/kernel/backend.h"
+#include "colmap/mvs/dvp/kernel/cpu_isa.h"
 #include "colmap/mvs/dvp/kernel/pass_schedule.h"
 #include "colmap/mvs/dvp/kernel/pixel_update.h"
 
@@ -18,9 +19,79 @@ namespace mvs {
 namespace dvp {
 namespace {
 
+#if defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__))
+#define DVP_CPU_HAS_AVX2_LOOPS 1
+#endif
+
+// One step of a pass on one row of pixels.
+enum class PixelStep { kInit, kClassify, kSearchAnchors, kUpdate, kFilter };
+
+struct RowStep {
+  PixelStep step = PixelStep::kInit;
+  const PassContext* ctx = nullptr;
+  bool random_init = false;   // kInit
+  uint8_t* reliable = nullptr;  // kClassify writes it
+  float* depth = nullptr;       // kFilter writes it
+};
+
+// The per-pixel code of a step over row y (kUpdate: its checkerboard
+// colour only). Inlined into the two compiled copies below.
+__attribute__((always_inline)) inline void RunStepOnRow(const RowStep& s, int y) {
+  const PassContext& ctx = *s.ctx;
+  const int width = ctx.ref.width;
+  switch (s.step) {
+    case PixelStep::kInit:
+      for (int x = 0; x < width; ++x) InitPixel(ctx, x, y, s.random_init);
+      break;
+    case PixelStep::kClassify:
+      // Classification reads planes and masks only, never the flags it writes.
+      for (int x = 0; x < width; ++x) {
+        s.reliable[PixelIndex(ctx, x, y)] = ClassifyReliable(ctx, x, y) ? 1 : 0;
+      }
+      break;
+    case PixelStep::kSearchAnchors:
+      for (int x = 0; x < width; ++x) SearchAnchors(ctx, x, y);
+      break;
+    case PixelStep::kUpdate:
+      for (int x = (y + ctx.params.color) % 2; x < width; x += 2) UpdatePixel(ctx, x, y);
+      break;
+    case PixelStep::kFilter:
+      for (int x = 0; x < width; ++x) s.depth[PixelIndex(ctx, x, y)] = FilteredDepth(ctx, x, y);
+      break;
+  }
+}
+
+// The compiled copies: `flatten` inlines the whole shared per-pixel code
+// into each, so the AVX2 copy holds its own AVX2 build of every function
+// it calls. The functions' out-of-line copies stay baseline, so no AVX2
+// instruction is reachable from the baseline copy.
+using RowFunction = void (*)(const RowStep&, int);
+
+__attribute__((flatten)) void RunStepOnRowBaseline(const RowStep& s, int y) {
+  RunStepOnRow(s, y);
+}
+
+#if DVP_CPU_HAS_AVX2_LOOPS
+__attribute__((target("avx2"), flatten)) void RunStepOnRowAvx2(const RowStep& s, int y) {
+  RunStepOnRow(s, y);
+}
+#endif
+
+RowFunction RowFunctionFor(CpuIsa isa) {
+  if (!CpuIsaSupported(isa)) {
+    throw std::invalid_argument("the CPU backend's " + CpuIsaName(isa) +
+                                " loops cannot run on this CPU or were not built");
+  }
+#if DVP_CPU_HAS_AVX2_LOOPS
+  if (isa == CpuIsa::kAvx2) return RunStepOnRowAvx2;
+#endif
+  return RunStepOnRowBaseline;
+}
+
 class CpuExecutor {
  public:
-  CpuExecutor(const PassProblem& problem, int num_threads) : num_threads_(num_threads) {
+  CpuExecutor(const PassProblem& problem, int num_threads, CpuIsa isa)
+      : num_threads_(num_threads), run_row_(RowFunctionFor(isa)) {
     CheckPassInputSizes(problem);
     const HostImage& ref = *problem.ref_image;
     width_ = ref.width;
@@ -42,32 +113,25 @@ class CpuExecutor {
   }
 
   void Init(const KernelParams& params, bool random_init) {
-    ctx_.params = params;
-    ForAllPixels([&](int x, int y) { InitPixel(ctx_, x, y, random_init); });
+    RowStep s = Step(params, PixelStep::kInit);
+    s.random_init = random_init;
+    ForAllRows(s);
   }
   void Classify(const KernelParams& params) {
-    ctx_.params = params;
-    // Classification reads planes and masks only, never the flags it writes.
-    ForAllPixels([&](int x, int y) {
-      reliable_[PixelIndex(ctx_, x, y)] = ClassifyReliable(ctx_, x, y) ? 1 : 0;
-    });
+    RowStep s = Step(params, PixelStep::kClassify);
+    s.reliable = reliable_.data();
+    ForAllRows(s);
   }
   void SearchAnchors(const KernelParams& params) {
-    ctx_.params = params;
+    RowStep s = Step(params, PixelStep::kSearchAnchors);
     CountReliable();
-    ForAllPixels([&](int x, int y) { dvp::SearchAnchors(ctx_, x, y); });
+    ForAllRows(s);
   }
-  void Update(const KernelParams& params) {
-    ctx_.params = params;
-    const int color = params.color;
-#pragma omp parallel for schedule(dynamic, 2) num_threads(num_threads_)
-    for (int y = 0; y < height_; ++y) {
-      for (int x = (y + color) % 2; x < width_; x += 2) UpdatePixel(ctx_, x, y);
-    }
-  }
+  void Update(const KernelParams& params) { ForAllRows(Step(params, PixelStep::kUpdate)); }
   void Filter(const KernelParams& params) {
-    ctx_.params = params;
-    ForAllPixels([&](int x, int y) { depth_[PixelIndex(ctx_, x, y)] = FilteredDepth(ctx_, x, y); });
+    RowStep s = Step(params, PixelStep::kFilter);
+    s.depth = depth_.data();
+    ForAllRows(s);
   }
 
   PassResult TakeResult() {
@@ -130,12 +194,17 @@ class CpuExecutor {
     ctx_.state.anchor_planes = anchor_planes_.data();
   }
 
-  template <class F>
-  void ForAllPixels(F f) {
+  RowStep Step(const KernelParams& params, PixelStep step) {
+    ctx_.params = params;
+    RowStep s;
+    s.step = step;
+    s.ctx = &ctx_;
+    return s;
+  }
+
+  void ForAllRows(const RowStep& s) {
 #pragma omp parallel for schedule(dynamic, 2) num_threads(num_threads_)
-    for (int y = 0; y < height_; ++y) {
-      for (int x = 0; x < width_; ++x) f(x, y);
-    }
+    for (int y = 0; y < height_; ++y) run_row_(s, y);
   }
 
   // The summed-area table of the reliable flags that Classify wrote.
@@ -153,6 +222,7 @@ class CpuExecutor {
   }
 
   int num_threads_;
+  RowFunction run_row_;
   int width_ = 0, height_ = 0;
   std::vector<Plane> planes_;
   std::vector<float> costs_;
@@ -171,7 +241,8 @@ class CpuExecutor {
 
 class CpuBackend : public Backend {
  public:
-  explicit CpuBackend(int num_threads) : num_threads_(num_threads) {
+  CpuBackend(int num_threads, CpuIsa isa) : num_threads_(num_threads), isa_(isa) {
+    RowFunctionFor(isa_);  // refuses an ISA this CPU lacks now, not at the first pass
 #ifdef _OPENMP
     if (num_threads_ <= 0) num_threads_ = omp_get_max_threads();
 #else
@@ -179,20 +250,49 @@ class CpuBackend : public Backend {
 #endif
   }
   std::string Name() const override { return "cpu"; }
+  std::string Describe() const override {
+    return "cpu (" + CpuIsaName(isa_) + ", " + std::to_string(num_threads_) + " threads)";
+  }
   PassResult RunPass(const PassProblem& problem) override {
-    CpuExecutor exec(problem, num_threads_);
+    CpuExecutor exec(problem, num_threads_, isa_);
     RunPassSchedule(&exec, problem.params, problem.random_init);
     return exec.TakeResult();
   }
 
  private:
   int num_threads_;
+  CpuIsa isa_;
 };
 
 }  // namespace
 
+bool CpuIsaSupported(CpuIsa isa) {
+  switch (isa) {
+    case CpuIsa::kBaseline:
+      return true;
+    case CpuIsa::kAvx2:
+#if DVP_CPU_HAS_AVX2_LOOPS
+      // libgcc also checks that the OS saves the AVX registers (XGETBV).
+      return __builtin_cpu_supports("avx2");
+#else
+      return false;
+#endif
+  }
+  return false;
+}
+
+CpuIsa DetectCpuIsa() {
+  return CpuIsaSupported(CpuIsa::kAvx2) ? CpuIsa::kAvx2 : CpuIsa::kBaseline;
+}
+
+std::string CpuIsaName(CpuIsa isa) { return isa == CpuIsa::kAvx2 ? "AVX2" : "baseline"; }
+
+std::unique_ptr<Backend> CreateCpuBackend(int num_threads, CpuIsa isa) {
+  return std::make_unique<CpuBackend>(num_threads, isa);
+}
+
 std::unique_ptr<Backend> CreateCpuBackend(int num_threads) {
-  return std::make_unique<CpuBackend>(num_threads);
+  return CreateCpuBackend(num_threads, DetectCpuIsa());
 }
 
 }  // namespace dvp

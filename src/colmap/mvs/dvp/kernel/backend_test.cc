@@ -78,6 +78,27 @@ TEST(CpuBackend, SameSeedSameResultDifferentSeedDifferentStart) {
   EXPECT_LT(same_ac, static_cast<int>(a.planes.size()) / 2);
 }
 
+// Pixels whose plane, normal, cost, filtered depth or anchors differ by
+// any bit between two results of the same problem.
+int PixelsThatDiffer(const PassResult& a, const PassResult& b) {
+  EXPECT_EQ(a.planes.size(), b.planes.size());
+  int differ = 0;
+  for (size_t i = 0; i < a.planes.size() && i < b.planes.size(); ++i) {
+    differ += a.planes[i].depth != b.planes[i].depth || a.planes[i].n.x != b.planes[i].n.x ||
+              a.planes[i].n.y != b.planes[i].n.y || a.costs[i] != b.costs[i] ||
+              a.filtered_depth[i] != b.filtered_depth[i] ||
+              a.num_anchors[i] != b.num_anchors[i] ||
+              a.anchor_planes[i].depth != b.anchor_planes[i].depth;
+  }
+  return differ;
+}
+
+int PixelsWithAnchors(const PassResult& r) {
+  int n = 0;
+  for (uint8_t a : r.num_anchors) n += a > 0;
+  return n;
+}
+
 // Every step writes only its own pixel (Update only one checkerboard colour)
 // and draws from a per-pixel random stream, so the thread count must not
 // change a single bit. A step that read a pixel written in the same step
@@ -86,18 +107,34 @@ TEST(CpuBackend, ResultDoesNotDependOnTheThreadCount) {
   Scene scene;
   const PassResult one = CreateCpuBackend(1)->RunPass(scene.problem);
   const PassResult four = CreateCpuBackend(4)->RunPass(scene.problem);
-  ASSERT_EQ(one.planes.size(), four.planes.size());
-  int differ = 0, with_anchors = 0;
-  for (size_t i = 0; i < one.planes.size(); ++i) {
-    differ += one.planes[i].depth != four.planes[i].depth ||
-              one.planes[i].n.x != four.planes[i].n.x || one.costs[i] != four.costs[i] ||
-              one.filtered_depth[i] != four.filtered_depth[i] ||
-              one.num_anchors[i] != four.num_anchors[i];
-    with_anchors += one.num_anchors[i] > 0;
-  }
-  EXPECT_EQ(differ, 0);
+  EXPECT_EQ(PixelsThatDiffer(one, four), 0);
   // The anchor steps ran, so they are covered too.
-  EXPECT_GT(with_anchors, 0);
+  EXPECT_GT(PixelsWithAnchors(one), 0);
+}
+
+// The AVX2 loops are the baseline's code with wider vectors and nothing
+// contracted into FMA (cpu_isa.h), so a CPU with AVX2 computes what one
+// without it does, to the bit.
+TEST(CpuBackend, IsaDoesNotChangeABit) {
+  if (!CpuIsaSupported(CpuIsa::kAvx2)) {
+    GTEST_SKIP() << "this CPU (or this build) has no AVX2: only the baseline loops can run";
+  }
+  EXPECT_EQ(DetectCpuIsa(), CpuIsa::kAvx2);
+  auto avx2 = CreateCpuBackend(2, CpuIsa::kAvx2);
+  EXPECT_NE(avx2->Describe().find("AVX2"), std::string::npos) << avx2->Describe();
+  Scene scene;
+  const PassResult baseline = CreateCpuBackend(2, CpuIsa::kBaseline)->RunPass(scene.problem);
+  const PassResult wide = avx2->RunPass(scene.problem);
+  EXPECT_EQ(PixelsThatDiffer(baseline, wide), 0);
+  EXPECT_GT(PixelsWithAnchors(baseline), 0);
+}
+
+TEST(CpuBackend, RefusesAnIsaTheCpuLacks) {
+  if (CpuIsaSupported(CpuIsa::kAvx2)) {
+    GTEST_SKIP() << "this CPU has AVX2: no instruction set of the backend is missing here";
+  }
+  EXPECT_THROW(CreateCpuBackend(1, CpuIsa::kAvx2), std::invalid_argument);
+  EXPECT_EQ(DetectCpuIsa(), CpuIsa::kBaseline);
 }
 
 TEST(CudaBackend, AgreesWithTheCpuBackend) {

@@ -24,7 +24,10 @@ DVP_OPTION(std::string, gpu_index, "-1", kNoLimit, kNoLimit, "",
            "backend runs (`cpu`, or `auto` without a GPU): it would be ignored")
 DVP_OPTION(std::string, backend, "auto", kNoLimit, kNoLimit, "",
            "`cuda`, `cpu`, or auto (CUDA when a GPU is present)")
-DVP_OPTION(int, num_threads, -1, kNoLimit, kNoLimit, "", "CPU backend threads; -1: all cores")
+DVP_OPTION(int, num_threads, -1, kNoLimit, kNoLimit, "",
+           "CPU backend threads; -1: all cores. Its loops run as AVX2 code where the CPU has "
+           "it, else as x86-64 baseline code (the log's `Worker cpu (...)` line says which); "
+           "both compute the same bits")
 // As in PatchMatchStereo; the problems in flight hold what they read beyond it.
 DVP_OPTION(double, cache_size, 32.0, Above(0.0), kNoLimit, "GB",
            "host memory for image pyramids, prior maps and source depths (as COLMAP's); each "
