@@ -90,8 +90,8 @@ RowFunction RowFunctionFor(CpuIsa isa) {
 
 class CpuExecutor {
  public:
-  CpuExecutor(const PassProblem& problem, int num_threads, CpuIsa isa)
-      : num_threads_(num_threads), run_row_(RowFunctionFor(isa)) {
+  CpuExecutor(const PassProblem& problem, int num_threads, RowFunction run_row)
+      : num_threads_(num_threads), run_row_(run_row) {
     CheckPassInputSizes(problem);
     const HostImage& ref = *problem.ref_image;
     width_ = ref.width;
@@ -241,8 +241,9 @@ class CpuExecutor {
 
 class CpuBackend : public Backend {
  public:
-  CpuBackend(int num_threads, CpuIsa isa) : num_threads_(num_threads), isa_(isa) {
-    RowFunctionFor(isa_);  // refuses an ISA this CPU lacks now, not at the first pass
+  // Refuses an ISA this CPU lacks here, not at the first pass.
+  CpuBackend(int num_threads, CpuIsa isa)
+      : num_threads_(num_threads), isa_(isa), run_row_(RowFunctionFor(isa)) {
 #ifdef _OPENMP
     if (num_threads_ <= 0) num_threads_ = omp_get_max_threads();
 #else
@@ -254,7 +255,7 @@ class CpuBackend : public Backend {
     return "cpu (" + CpuIsaName(isa_) + ", " + std::to_string(num_threads_) + " threads)";
   }
   PassResult RunPass(const PassProblem& problem) override {
-    CpuExecutor exec(problem, num_threads_, isa_);
+    CpuExecutor exec(problem, num_threads_, run_row_);
     RunPassSchedule(&exec, problem.params, problem.random_init);
     return exec.TakeResult();
   }
@@ -262,6 +263,7 @@ class CpuBackend : public Backend {
  private:
   int num_threads_;
   CpuIsa isa_;
+  RowFunction run_row_;
 };
 
 }  // namespace
