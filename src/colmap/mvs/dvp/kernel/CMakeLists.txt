@@ -1,8 +1,9 @@
 # The DVP PatchMatch kernel: shared per-pixel code (*.h, __host__
 # __device__) and the CPU and CUDA backends. It includes nothing from
 # COLMAP; the host side is in stereo/.
-set(_kernel_sources kernel_params.inc backend.h backend.cc backend_cpu.cc cpu_isa.h device_memory.h
-                    device_memory.cc fitted_normals.h fitted_normals.cc)
+set(_kernel_sources kernel_params.inc area_count_tables.h area_count_tables.cc backend.h backend.cc
+                    backend_cpu.cc cpu_isa.h device_memory.h device_memory.cc fitted_normals.h
+                    fitted_normals.cc)
 if(DVP_CUDA_ENABLED)
   list(APPEND _kernel_sources backend_cuda.cu)
 else()
@@ -31,6 +32,7 @@ if(DVP_TESTS_ENABLED)
   dvp_add_test(dvp_kernel_math_test
     SRCS pixel_math_test.cc pixel_offsets_test.cc matching_cost_test.cc epipolar_test.cc anchors_test.cc
          view_selection_test.cc pixel_update_test.cc geometry_priors_test.cc device_memory_test.cc fitted_normals_test.cc
+         area_count_tables_test.cc
     LINK_LIBS colmap_dvp_kernel)
   dvp_add_test(dvp_kernel_backend_test
     SRCS backend_test.cc planar_prior_test.cc occlusion_edge_test.cc sphere_on_table_test.cc

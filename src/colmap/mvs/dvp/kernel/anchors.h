@@ -240,6 +240,15 @@ DVP_HD bool MayHoldReliable(const PassContext& ctx, int x0, int y0, int x1, int 
              counts[(y1 + 1) * stride + x0] + counts[y0 * stride + x0] > 0;
 }
 
+// MayHoldReliable for the anchor search of a pixel that only area `area`
+// may anchor (-1: any area): also false when the window holds only other
+// areas' reliable pixels.
+DVP_HD bool SearchMayHoldReliable(const PassContext& ctx, float area, int x0, int y0, int x1,
+                                  int y1) {
+  if (!MayHoldReliable(ctx, x0, y0, x1, y1)) return false;
+  return !(area >= 0) || AreaMayHoldReliable(ctx.state.area_reliable_counts, area, x0, y0, x1, y1);
+}
+
 // The range of cos and sin over the angles within half_width of theta.
 struct SectorBounds {
   float cos_lo, cos_hi, sin_lo, sin_hi;
@@ -271,18 +280,18 @@ DVP_HD SectorBounds MakeSectorBounds(float theta, float half_width) {
 // 0.75 to 1.25 times the radius, inside the sector, and scans k pixels
 // around (SearchAnchors). A pixel of margin covers the rounding of the
 // tries' angles and cosines.
-DVP_HD bool SectorMayHoldReliable(const PassContext& ctx, int x, int y, const SectorBounds& s,
-                                  float radius, int k) {
+DVP_HD bool SectorMayHoldReliable(const PassContext& ctx, float area, int x, int y,
+                                  const SectorBounds& s, float radius, int k) {
   const float r0 = 0.75f * radius, r1 = 1.25f * radius;
   const float x_lo = x + fminf(r0 * s.cos_lo, r1 * s.cos_lo);
   const float x_hi = x + fmaxf(r0 * s.cos_hi, r1 * s.cos_hi);
   const float y_lo = y + fminf(r0 * s.sin_lo, r1 * s.sin_lo);
   const float y_hi = y + fmaxf(r0 * s.sin_hi, r1 * s.sin_hi);
   const int margin = k + 1;
-  return MayHoldReliable(ctx, static_cast<int>(floorf(x_lo)) - margin,
-                         static_cast<int>(floorf(y_lo)) - margin,
-                         static_cast<int>(ceilf(x_hi)) + margin,
-                         static_cast<int>(ceilf(y_hi)) + margin);
+  return SearchMayHoldReliable(ctx, area, static_cast<int>(floorf(x_lo)) - margin,
+                               static_cast<int>(floorf(y_lo)) - margin,
+                               static_cast<int>(ceilf(x_hi)) + margin,
+                               static_cast<int>(ceilf(y_hi)) + margin);
 }
 
 // The angle of one of the anchor search's 8 sectors: 45 degrees.
@@ -295,6 +304,9 @@ struct AnchorRule {
   bool by_label = false;
   float own_label = -1.0f;
   PriorSurface surface;  // surface.w == nullptr: any surface
+  // The only area whose reliable pixels the search can use (-1: any): p's
+  // own, unless anchor_area_fallback also takes other areas' pixels.
+  float search_area = -1.0f;
 };
 
 DVP_HD AnchorRule MakeAnchorRule(const PassContext& ctx, int x, int y) {
@@ -303,6 +315,7 @@ DVP_HD AnchorRule MakeAnchorRule(const PassContext& ctx, int x, int y) {
   rule.own_label = LabelAt(ctx, x, y);
   rule.by_label = p.edge_aligned_anchors && ctx.state.labels != nullptr && rule.own_label >= 0;
   if (p.edge_aligned_anchors && !rule.by_label) rule.surface = ReferenceSampling(ctx, x, y).prior;
+  if (rule.by_label && !p.anchor_area_fallback) rule.search_area = rule.own_label;
   return rule;
 }
 
@@ -363,7 +376,7 @@ DVP_HD SectorAnchor SearchSector(const PassContext& ctx, int x, int y, float the
     const float radius = step < 5 ? static_cast<float>(2 << step) : 32.0f + 25.0f * (step - 4);
     if (radius > p.anchor_max_radius) break;
     const int reach = radius < 8 ? 1 : (radius < 32 ? 2 : 3);
-    if (bounded && !SectorMayHoldReliable(ctx, x, y, bounds, radius, reach)) {
+    if (bounded && !SectorMayHoldReliable(ctx, rule.search_area, x, y, bounds, radius, reach)) {
       rng->Skip(2 * p.anchor_tries);
       continue;  // nothing found: any_done and the search go on unchanged
     }
@@ -372,7 +385,10 @@ DVP_HD SectorAnchor SearchSector(const PassContext& ctx, int x, int y, float the
       const float r = radius * (0.75f + 0.5f * rng->Uniform());
       const int tx = static_cast<int>(floorf(x + r * cosf(theta) + 0.5f));
       const int ty = static_cast<int>(floorf(y + r * sinf(theta) + 0.5f));
-      if (!MayHoldReliable(ctx, tx - reach, ty - reach, tx + reach, ty + reach)) continue;
+      if (!SearchMayHoldReliable(ctx, rule.search_area, tx - reach, ty - reach, tx + reach,
+                                 ty + reach)) {
+        continue;
+      }
       ScanAroundTry(ctx, x, y, tx, ty, reach, rule, &c);
     }
     c.any_done = c.any_x >= 0;

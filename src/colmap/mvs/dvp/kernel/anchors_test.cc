@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "colmap/mvs/dvp/kernel/area_count_tables.h"
 #include "colmap/mvs/dvp/kernel/test_scene.h"
 
 namespace colmap {
@@ -233,6 +234,74 @@ TEST(SearchAnchors, ReliableCountsChangeNoAnchor) {
           ASSERT_EQ(hc.anchors[2 * kNumAnchors * idx + a], scanned[a]) << x << ", " << y;
         }
         with_anchors += num_scanned > 0;
+      }
+    }
+    EXPECT_GT(with_anchors, 100);
+  }
+}
+
+// The areas' reliable counts let a search that only p's area may anchor
+// skip windows of other areas' reliable pixels: every pixel still gets the
+// same anchors as with the counts of all reliable pixels alone, with and
+// without the fallback to other areas, which must not use them.
+TEST(SearchAnchors, AreaReliableCountsChangeNoAnchor) {
+  testing::TexturedPlane plane;
+  HostContext hc(96, 72, plane);
+  Rng rng = Rng::ForPixel(8, 9, 10);
+  hc.labels.assign(hc.reliable.size(), 0.0f);
+  for (int y = 0; y < hc.height; ++y)
+    for (int x = 0; x < hc.width; ++x) {
+      const int i = y * hc.width + x;
+      hc.labels[i] = x % 23 == 22 ? -1.0f : static_cast<float>((x / 23 + 2 * (y / 30)) % 4);
+      // Area 1 has reliable pixels only in its top stripe, so its pixels
+      // below walk past other areas' reliable pixels.
+      hc.reliable[i] = rng.Uniform() < (hc.labels[i] == 1.0f && y > 30 ? 0.0f : 0.04f);
+      hc.costs[i] = rng.Uniform();
+    }
+  hc.ctx.state.labels = hc.labels.data();
+  const int stride = hc.width + 1;
+  std::vector<int32_t> counts(static_cast<size_t>(stride) * (hc.height + 1), 0);
+  for (int y = 0; y < hc.height; ++y)
+    for (int x = 0; x < hc.width; ++x) {
+      counts[(y + 1) * stride + x + 1] = counts[y * stride + x + 1] + counts[(y + 1) * stride + x] -
+                                         counts[y * stride + x] + hc.reliable[y * hc.width + x];
+    }
+  hc.ctx.state.reliable_counts = counts.data();
+  AreaCountTables tables;
+  tables.Layout(hc.labels.data(), hc.width, hc.height, 2 * hc.width * hc.height);
+  tables.Count(hc.reliable.data());
+  ASSERT_NE(tables.View().tables, nullptr);
+  // A window of area 0's reliable pixels holds none of area 2's.
+  int ox = -1, oy = -1;
+  for (int i = 0; i < hc.width * hc.height && ox < 0; ++i) {
+    if (hc.reliable[i] && hc.labels[i] == 0.0f) ox = i % hc.width, oy = i / hc.width;
+  }
+  ASSERT_GE(ox, 0);
+  hc.ctx.state.area_reliable_counts = tables.View();
+  EXPECT_TRUE(SearchMayHoldReliable(hc.ctx, -1.0f, ox, oy, ox, oy));
+  EXPECT_TRUE(SearchMayHoldReliable(hc.ctx, 0.0f, ox, oy, ox, oy));
+  EXPECT_FALSE(SearchMayHoldReliable(hc.ctx, 2.0f, ox, oy, ox, oy));
+  for (bool fallback : {false, true}) {
+    hc.ctx.params.edge_aligned_anchors = true;
+    hc.ctx.params.anchor_area_fallback = fallback;
+    int with_anchors = 0;
+    for (int y = 0; y < hc.height; y += 3) {
+      for (int x = 0; x < hc.width; x += 3) {
+        const int idx = y * hc.width + x;
+        hc.ctx.state.area_reliable_counts = AreaReliableCounts();
+        SearchAnchors(hc.ctx, x, y);
+        const std::vector<int16_t> all(hc.anchors.begin() + 2 * kNumAnchors * idx,
+                                       hc.anchors.begin() + 2 * kNumAnchors * (idx + 1));
+        const int num_all = hc.num_anchors[idx];
+        const Plane plane_all = hc.anchor_planes[idx];
+        hc.ctx.state.area_reliable_counts = tables.View();
+        SearchAnchors(hc.ctx, x, y);
+        ASSERT_EQ(hc.num_anchors[idx], num_all) << x << ", " << y;
+        for (int a = 0; a < 2 * num_all; ++a) {
+          ASSERT_EQ(hc.anchors[2 * kNumAnchors * idx + a], all[a]) << x << ", " << y;
+        }
+        ASSERT_EQ(hc.anchor_planes[idx].depth, plane_all.depth) << x << ", " << y;
+        with_anchors += num_all > 0;
       }
     }
     EXPECT_GT(with_anchors, 100);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "colmap/mvs/dvp/kernel/area_count_tables.h"
 #include "colmap/mvs/dvp/kernel/backend.h"
 #include "colmap/mvs/dvp/kernel/cpu_isa.h"
 #include "colmap/mvs/dvp/kernel/pass_schedule.h"
@@ -88,6 +89,10 @@ RowFunction RowFunctionFor(CpuIsa isa) {
   return RunStepOnRowBaseline;
 }
 
+// The areas' reliable counts take at most this many int32 entries a pixel
+// (AreaCountTables picks coarser tiles where more areas would need more).
+constexpr int64_t kAreaCountEntriesPerPixel = 2;
+
 class CpuExecutor {
  public:
   CpuExecutor(const PassProblem& problem, int num_threads, RowFunction run_row)
@@ -103,6 +108,8 @@ class CpuExecutor {
     BindState();
     if (problem.labels != nullptr && !problem.labels->Empty()) {
       ctx_.state.labels = problem.labels->data.data();
+      area_counts_.Layout(ctx_.state.labels, width_, height_,
+                          kAreaCountEntriesPerPixel * static_cast<int64_t>(width_) * height_);
     }
     if (problem.area_planes != nullptr && !problem.area_planes->empty()) {
       ctx_.state.area_planes = problem.area_planes->data();
@@ -219,6 +226,8 @@ class CpuExecutor {
       }
     }
     ctx_.state.reliable_counts = reliable_counts_.data();
+    area_counts_.Count(reliable_.data());
+    ctx_.state.area_reliable_counts = area_counts_.View();
   }
 
   int num_threads_;
@@ -229,6 +238,7 @@ class CpuExecutor {
   std::vector<uint32_t> masks_;
   std::vector<uint8_t> reliable_;
   std::vector<int32_t> reliable_counts_;
+  AreaCountTables area_counts_;
   std::vector<int16_t> anchors_;
   std::vector<uint32_t> anchor_masks_;
   std::vector<uint8_t> num_anchors_;

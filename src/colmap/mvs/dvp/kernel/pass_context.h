@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "colmap/mvs/dvp/kernel/matching_cost.h"
+#include "colmap/mvs/dvp/kernel/area_reliable_counts.h"
 #include "colmap/mvs/dvp/kernel/pixel_math.h"
 
 namespace colmap {
@@ -47,6 +48,9 @@ struct PixelState {
   // It lets the anchor search skip windows without a reliable pixel;
   // nullptr: none, every window is scanned (the CUDA backend).
   const int32_t* reliable_counts = nullptr;
+  // The same per homogeneous area, over tiles, for the anchor search of a
+  // pixel that only its own area may anchor; no tables: none (CUDA).
+  AreaReliableCounts area_reliable_counts;
   // kNumAnchors (x, y) pairs per pixel, and how many are set. int16, to
   // keep the update's memory traffic low: sides up to kMaxAnchorCoordinate.
   int16_t* anchors = nullptr;
