@@ -179,6 +179,18 @@ TEST(MakeSectorBounds, HoldsEveryAngleOfTheSector) {
   }
 }
 
+// The summed-area table of hc's reliable flags (PixelState::reliable_counts).
+std::vector<int32_t> ReliableCounts(const HostContext& hc) {
+  const int stride = hc.width + 1;
+  std::vector<int32_t> counts(static_cast<size_t>(stride) * (hc.height + 1), 0);
+  for (int y = 0; y < hc.height; ++y)
+    for (int x = 0; x < hc.width; ++x) {
+      counts[(y + 1) * stride + x + 1] = counts[y * stride + x + 1] + counts[(y + 1) * stride + x] -
+                                         counts[y * stride + x] + hc.reliable[y * hc.width + x];
+    }
+  return counts;
+}
+
 // The reliable counts only let the search skip windows and whole sector
 // steps without a reliable pixel: with and without them, every pixel gets
 // the same anchors.
@@ -196,13 +208,7 @@ TEST(SearchAnchors, ReliableCountsChangeNoAnchor) {
       hc.labels[i] = x < 70 ? 0.0f : 1.0f;
     }
   hc.ctx.state.labels = hc.labels.data();
-  const int stride = hc.width + 1;
-  std::vector<int32_t> counts(static_cast<size_t>(stride) * (hc.height + 1), 0);
-  for (int y = 0; y < hc.height; ++y)
-    for (int x = 0; x < hc.width; ++x) {
-      counts[(y + 1) * stride + x + 1] = counts[y * stride + x + 1] + counts[(y + 1) * stride + x] -
-                                         counts[y * stride + x] + hc.reliable[y * hc.width + x];
-    }
+  const std::vector<int32_t> counts = ReliableCounts(hc);
   // The window test against counting by hand, windows partly outside included.
   hc.ctx.state.reliable_counts = counts.data();
   for (int trial = 0; trial < 500; ++trial) {
@@ -240,6 +246,33 @@ TEST(SearchAnchors, ReliableCountsChangeNoAnchor) {
   }
 }
 
+// Searches every third pixel's anchors without and with the areas'
+// counts `areas`, asserts that they and the anchor plane are the same, and
+// returns how many of those pixels have anchors.
+int PixelsWithTheSameAnchors(HostContext* hc, const AreaReliableCounts& areas) {
+  int with_anchors = 0;
+  for (int y = 0; y < hc->height; y += 3) {
+    for (int x = 0; x < hc->width; x += 3) {
+      const int idx = y * hc->width + x;
+      hc->ctx.state.area_reliable_counts = AreaReliableCounts();
+      SearchAnchors(hc->ctx, x, y);
+      const std::vector<int16_t> all(hc->anchors.begin() + 2 * kNumAnchors * idx,
+                                     hc->anchors.begin() + 2 * kNumAnchors * (idx + 1));
+      const int num_all = hc->num_anchors[idx];
+      const float depth_all = hc->anchor_planes[idx].depth;
+      hc->ctx.state.area_reliable_counts = areas;
+      SearchAnchors(hc->ctx, x, y);
+      EXPECT_EQ(hc->num_anchors[idx], num_all) << x << ", " << y;
+      for (int a = 0; a < 2 * num_all; ++a) {
+        EXPECT_EQ(hc->anchors[2 * kNumAnchors * idx + a], all[a]) << x << ", " << y;
+      }
+      EXPECT_EQ(hc->anchor_planes[idx].depth, depth_all) << x << ", " << y;
+      with_anchors += num_all > 0;
+    }
+  }
+  return with_anchors;
+}
+
 // The areas' reliable counts let a search that only p's area may anchor
 // skip windows of other areas' reliable pixels: every pixel still gets the
 // same anchors as with the counts of all reliable pixels alone, with and
@@ -259,13 +292,7 @@ TEST(SearchAnchors, AreaReliableCountsChangeNoAnchor) {
       hc.costs[i] = rng.Uniform();
     }
   hc.ctx.state.labels = hc.labels.data();
-  const int stride = hc.width + 1;
-  std::vector<int32_t> counts(static_cast<size_t>(stride) * (hc.height + 1), 0);
-  for (int y = 0; y < hc.height; ++y)
-    for (int x = 0; x < hc.width; ++x) {
-      counts[(y + 1) * stride + x + 1] = counts[y * stride + x + 1] + counts[(y + 1) * stride + x] -
-                                         counts[y * stride + x] + hc.reliable[y * hc.width + x];
-    }
+  const std::vector<int32_t> counts = ReliableCounts(hc);
   hc.ctx.state.reliable_counts = counts.data();
   AreaCountTables tables;
   tables.Layout(hc.labels.data(), hc.width, hc.height, 2 * hc.width * hc.height);
@@ -284,27 +311,7 @@ TEST(SearchAnchors, AreaReliableCountsChangeNoAnchor) {
   for (bool fallback : {false, true}) {
     hc.ctx.params.edge_aligned_anchors = true;
     hc.ctx.params.anchor_area_fallback = fallback;
-    int with_anchors = 0;
-    for (int y = 0; y < hc.height; y += 3) {
-      for (int x = 0; x < hc.width; x += 3) {
-        const int idx = y * hc.width + x;
-        hc.ctx.state.area_reliable_counts = AreaReliableCounts();
-        SearchAnchors(hc.ctx, x, y);
-        const std::vector<int16_t> all(hc.anchors.begin() + 2 * kNumAnchors * idx,
-                                       hc.anchors.begin() + 2 * kNumAnchors * (idx + 1));
-        const int num_all = hc.num_anchors[idx];
-        const Plane plane_all = hc.anchor_planes[idx];
-        hc.ctx.state.area_reliable_counts = tables.View();
-        SearchAnchors(hc.ctx, x, y);
-        ASSERT_EQ(hc.num_anchors[idx], num_all) << x << ", " << y;
-        for (int a = 0; a < 2 * num_all; ++a) {
-          ASSERT_EQ(hc.anchors[2 * kNumAnchors * idx + a], all[a]) << x << ", " << y;
-        }
-        ASSERT_EQ(hc.anchor_planes[idx].depth, plane_all.depth) << x << ", " << y;
-        with_anchors += num_all > 0;
-      }
-    }
-    EXPECT_GT(with_anchors, 100);
+    EXPECT_GT(PixelsWithTheSameAnchors(&hc, tables.View()), 100) << fallback;
   }
 }
 
