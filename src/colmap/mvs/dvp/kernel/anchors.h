@@ -177,33 +177,90 @@ DVP_HD bool FitInverseDepthPlane(const Intrinsics& K, const float* us, const flo
   return equations.Solve(K, u, v, 1e-9, plane);
 }
 
+// What the robust plane's triples read of each anchor, computed once per
+// pixel instead of once per triple: the inlier test's divisions were most
+// of the fit's time. The same bits as computing them per triple. Rays are
+// kept by component, padded to kNumAnchors lanes, so that one triple's
+// test over every anchor is one vector loop (the padding's lanes are
+// masked off).
+struct AnchorFitTerms {
+  int n = 0;
+  float ray_x[kNumAnchors], ray_y[kNumAnchors], ray_z[kNumAnchors];
+  float inverse_depth[kNumAnchors];  // 1 / depth
+  float tolerance[kNumAnchors];      // max_rel_residual / depth
+  double inverse_depth_d[kNumAnchors];
+  uint32_t positive = 0;  // anchors of positive depth
+};
+
+DVP_HD void MakeAnchorFitTerms(const Intrinsics& K, const float* us, const float* vs,
+                               const float* depths, int n, float max_rel_residual,
+                               AnchorFitTerms* t) {
+  t->n = n;
+  for (int m = 0; m < kNumAnchors; ++m) {
+    const bool used = m < n;
+    const Vec3 ray = used ? PixelRay(K, us[m], vs[m]) : MakeVec3(0, 0, 1);
+    t->ray_x[m] = ray.x;
+    t->ray_y[m] = ray.y;
+    t->ray_z[m] = ray.z;
+    t->inverse_depth[m] = used ? 1.0f / depths[m] : 0.0f;
+    t->tolerance[m] = used ? max_rel_residual / depths[m] : 0.0f;
+    t->inverse_depth_d[m] = used ? 1.0 / depths[m] : 0.0;
+    if (used && depths[m] > 0) t->positive |= 1u << m;
+  }
+}
+
+// The anchors within the tolerance of `candidate` (c: its PlaneOffset at
+// the pixel): where DepthOnPlane gives d > 0 with |1/d - 1/depth| within
+// the anchor's tolerance.
+DVP_HD uint32_t AnchorInliers(const AnchorFitTerms& t, const Plane& candidate, float c) {
+  uint32_t mask = 0;
+  for (int m = 0; m < kNumAnchors; ++m) {
+    const float denom =
+        candidate.n.x * t.ray_x[m] + candidate.n.y * t.ray_y[m] + candidate.n.z * t.ray_z[m];
+    const float d = -c / denom;
+    const bool inlier = (fabsf(denom) >= 1e-6f) & (d > 0) &
+                        (fabsf(1.0f / d - t.inverse_depth[m]) <= t.tolerance[m]);
+    mask |= static_cast<uint32_t>(inlier) << m;
+  }
+  return mask & ((1u << t.n) - 1u);
+}
+
+DVP_HD int CountBits(uint32_t mask) {
+  int n = 0;
+  for (; mask != 0; mask &= mask - 1) ++n;
+  return n;
+}
+
 // Robust plane through the anchors: every triple of anchors proposes the
 // plane through its three points (exhaustively: at most 56 triples), the one
 // with most anchors within `max_rel_residual` relative inverse depth wins, and
 // its inliers are refitted by least squares. A false-reliable anchor with a
-// wrong depth then cannot tilt the plane.
+// wrong depth then cannot tilt the plane. At most kNumAnchors anchors (a
+// pixel has no more).
 DVP_HD bool FitAnchorPlaneRobust(const Intrinsics& K, const float* us, const float* vs,
                                  const float* depths, int n, float u, float v,
                                  float max_rel_residual, Plane* plane) {
+  if (n > kNumAnchors) n = kNumAnchors;
   if (n < 3) return false;
+  AnchorFitTerms t;
+  MakeAnchorFitTerms(K, us, vs, depths, n, max_rel_residual, &t);
+  const PixelRays rays = MakePixelRays(K, u, v);
   int best_inliers = 0;
   uint32_t best_mask = 0;
   for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j) {
       for (int k = j + 1; k < n; ++k) {
-        const float tu[3] = {us[i], us[j], us[k]}, tv[3] = {vs[i], vs[j], vs[k]};
-        const float td[3] = {depths[i], depths[j], depths[k]};
+        const uint32_t triple = (1u << i) | (1u << j) | (1u << k);
+        if ((t.positive & triple) != triple) continue;
+        InverseDepthNormalEquations equations;  // FitInverseDepthPlane's
+        equations.Add(us[i] - u, vs[i] - v, t.inverse_depth_d[i]);
+        equations.Add(us[j] - u, vs[j] - v, t.inverse_depth_d[j]);
+        equations.Add(us[k] - u, vs[k] - v, t.inverse_depth_d[k]);
         Plane candidate;
-        if (!FitInverseDepthPlane(K, tu, tv, td, 3, u, v, &candidate)) continue;
-        int inliers = 0;
-        uint32_t mask = 0;
-        for (int m = 0; m < n; ++m) {
-          const float d = DepthOnPlane(K, candidate, u, v, us[m], vs[m]);
-          if (d > 0 && fabsf(1.0f / d - 1.0f / depths[m]) <= max_rel_residual / depths[m]) {
-            ++inliers;
-            mask |= 1u << m;
-          }
-        }
+        if (!equations.Solve(K, u, v, rays, 1e-9, &candidate)) continue;
+        const float c = -Dot(candidate.n, candidate.depth * rays.ray);  // PlaneOffset
+        const uint32_t mask = AnchorInliers(t, candidate, c);
+        const int inliers = CountBits(mask);
         if (inliers > best_inliers) {
           best_inliers = inliers;
           best_mask = mask;

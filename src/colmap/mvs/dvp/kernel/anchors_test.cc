@@ -99,6 +99,84 @@ TEST(FitInverseDepthPlane, RecoversATiltedPlane) {
   EXPECT_FALSE(FitInverseDepthPlane(K, cu, cv, cd, 3, 5, 5, &fit));
 }
 
+// The robust plane's triple search as it reads plainly: each triple's
+// plane by FitInverseDepthPlane, its inliers by DepthOnPlane.
+bool PlainFitAnchorPlaneRobust(const Intrinsics& K, const float* us, const float* vs,
+                               const float* depths, int n, float u, float v, float tolerance,
+                               Plane* plane) {
+  int best_inliers = 0;
+  uint32_t best_mask = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      for (int k = j + 1; k < n; ++k) {
+        const float tu[3] = {us[i], us[j], us[k]}, tv[3] = {vs[i], vs[j], vs[k]};
+        const float td[3] = {depths[i], depths[j], depths[k]};
+        Plane candidate;
+        if (!FitInverseDepthPlane(K, tu, tv, td, 3, u, v, &candidate)) continue;
+        int inliers = 0;
+        uint32_t mask = 0;
+        for (int m = 0; m < n; ++m) {
+          const float d = DepthOnPlane(K, candidate, u, v, us[m], vs[m]);
+          if (d > 0 && fabsf(1.0f / d - 1.0f / depths[m]) <= tolerance / depths[m]) {
+            ++inliers;
+            mask |= 1u << m;
+          }
+        }
+        if (inliers > best_inliers) best_inliers = inliers, best_mask = mask;
+      }
+  if (best_inliers < 3) return false;
+  float iu[kNumAnchors], iv[kNumAnchors], id[kNumAnchors];
+  int m = 0;
+  for (int a = 0; a < n; ++a) {
+    if ((best_mask >> a) & 1u) iu[m] = us[a], iv[m] = vs[a], id[m] = depths[a], ++m;
+  }
+  return FitInverseDepthPlane(K, iu, iv, id, m, u, v, plane);
+}
+
+// The kept per-anchor terms and the vector inlier test change no bit:
+// random anchors on a plane with outliers, with a depth that is not
+// positive, collinear, on a fronto-parallel plane, and (where a bit decides)
+// with the last anchor within a few ulps of the inlier tolerance, 1 to 8.
+TEST(FitAnchorPlaneRobust, ComputesWhatThePlainTripleSearchComputes) {
+  Intrinsics K;
+  K.fx = 600;
+  K.fy = 610;
+  K.cx = 160.5f;
+  K.cy = 100.25f;
+  Rng rng = Rng::ForPixel(11, 12, 13);
+  int fitted = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const int n = 1 + trial % kNumAnchors, kind = trial % 5;
+    float us[kNumAnchors], vs[kNumAnchors], ds[kNumAnchors];
+    for (int a = 0; a < n; ++a) {
+      us[a] = floorf(320 * rng.Uniform());
+      vs[a] = kind == 2 ? 0.5f * us[a] : floorf(200 * rng.Uniform());
+      ds[a] = kind == 3 ? 3.0f : 3.0f + 0.002f * us[a] + 0.001f * vs[a];
+      if (rng.Uniform() < 0.2f) ds[a] = 2 + 3 * rng.Uniform();
+      if (kind == 1 && a == 2) ds[a] = -1;
+      if (kind == 4) {
+        // On the plane 1/z = 0.3 + 1e-4 u + 5e-5 v, the last anchor off it
+        // by the tolerance (0.01 of its inverse depth), give or take ulps.
+        const float w = 0.3f + 1e-4f * us[a] + 5e-5f * vs[a];
+        ds[a] = a + 1 < n ? 1.0f / w
+                          : (rng.Uniform() < 0.5f ? 1.01f : 0.99f) / w *
+                                (1.0f + 1.2e-7f * (static_cast<int>(9 * rng.Uniform()) - 4));
+      }
+    }
+    const float u = floorf(320 * rng.Uniform()), v = floorf(200 * rng.Uniform());
+    Plane kept, plain;
+    const bool fit = FitAnchorPlaneRobust(K, us, vs, ds, n, u, v, 0.01f, &kept);
+    ASSERT_EQ(fit, PlainFitAnchorPlaneRobust(K, us, vs, ds, n, u, v, 0.01f, &plain)) << trial;
+    if (!fit) continue;
+    ++fitted;
+    ASSERT_EQ(kept.depth, plain.depth) << trial;
+    ASSERT_EQ(kept.n.x, plain.n.x) << trial;
+    ASSERT_EQ(kept.n.y, plain.n.y) << trial;
+    ASSERT_EQ(kept.n.z, plain.n.z) << trial;
+  }
+  EXPECT_GT(fitted, 8000);
+}
+
 // S' = {s in S | s in R_p}: with labels, no anchor leaves p's area.
 TEST(SearchAnchors, EdgeAlignedAnchorsStayInTheHomogeneousArea) {
   testing::TexturedPlane plane;

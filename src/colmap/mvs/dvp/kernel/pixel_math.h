@@ -112,21 +112,38 @@ DVP_HD bool SolveCramer3(const double S[3][3], const double r[3], double min_det
   return true;
 }
 
-// The plane at pixel (u, v) whose inverse depth over the image is
-// 1/z = a (u' - u) + b (v' - v) + c. False behind the camera or grazing.
+// A pixel's ray and unit ray, kept where many planes are fitted at one
+// pixel (the same bits as computing them again).
+struct PixelRays {
+  Vec3 ray;
+  Vec3 unit;
+};
+DVP_HD PixelRays MakePixelRays(const Intrinsics& K, float u, float v) {
+  PixelRays r;
+  r.ray = PixelRay(K, u, v);
+  r.unit = Normalized(r.ray);
+  return r;
+}
+
+// The plane at pixel (u, v) (with its rays) whose inverse depth over the
+// image is 1/z = a (u' - u) + b (v' - v) + c. False behind the camera or
+// grazing.
 DVP_HD bool InverseDepthPlaneAt(const Intrinsics& K, float a, float b, float c, float u, float v,
-                                Plane* plane) {
+                                const PixelRays& rays, Plane* plane) {
   if (!(c > 0)) return false;
   // With ray = ((u'-cx)/fx, (v'-cy)/fy, 1) and the plane n . X = -c0,
   // 1/z = -(n . ray) / c0, so n is proportional to
   // (a fx, b fy, c + a (cx - u) + b (cy - v)) up to sign.
   Vec3 normal = Normalized(MakeVec3(a * K.fx, b * K.fy, c + a * (K.cx - u) + b * (K.cy - v)));
-  const Vec3 ray = PixelRay(K, u, v);
-  if (Dot(normal, ray) > 0) normal = -normal;
-  if (fabsf(Dot(normal, Normalized(ray))) < 0.05f) return false;  // grazing plane
+  if (Dot(normal, rays.ray) > 0) normal = -normal;
+  if (fabsf(Dot(normal, rays.unit)) < 0.05f) return false;  // grazing plane
   plane->n = normal;
   plane->depth = 1.0f / c;
   return true;
+}
+DVP_HD bool InverseDepthPlaneAt(const Intrinsics& K, float a, float b, float c, float u, float v,
+                                Plane* plane) {
+  return InverseDepthPlaneAt(K, a, b, c, u, v, MakePixelRays(K, u, v), plane);
 }
 
 // The least-squares inverse-depth plane 1/z = a du + b dv + c through
@@ -153,15 +170,20 @@ struct InverseDepthNormalEquations {
     r[2] += inverse_depth;
     ++count;
   }
-  // The plane at pixel (u, v); false when degenerate, behind or grazing.
-  DVP_HD bool Solve(const Intrinsics& K, float u, float v, double min_det, Plane* plane) const {
+  // The plane at pixel (u, v) (with its rays); false when degenerate,
+  // behind or grazing.
+  DVP_HD bool Solve(const Intrinsics& K, float u, float v, const PixelRays& rays, double min_det,
+                    Plane* plane) const {
     const double full[3][3] = {{S[0][0], S[0][1], S[0][2]},
                                {S[0][1], S[1][1], S[1][2]},
                                {S[0][2], S[1][2], S[2][2]}};
     double sol[3];
     if (!SolveCramer3(full, r, min_det, sol)) return false;
     return InverseDepthPlaneAt(K, static_cast<float>(sol[0]), static_cast<float>(sol[1]),
-                               static_cast<float>(sol[2]), u, v, plane);
+                               static_cast<float>(sol[2]), u, v, rays, plane);
+  }
+  DVP_HD bool Solve(const Intrinsics& K, float u, float v, double min_det, Plane* plane) const {
+    return Solve(K, u, v, MakePixelRays(K, u, v), min_det, plane);
   }
 };
 
