@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <vector>
+
 #include "colmap/mvs/dvp/kernel/area_count_tables.h"
 #include "colmap/mvs/dvp/kernel/test_scene.h"
 
@@ -269,6 +272,34 @@ std::vector<int32_t> ReliableCounts(const HostContext& hc) {
   return counts;
 }
 
+// Searches every third pixel's anchors plainly and with a shortcut
+// (use(false) and use(true) set the context for each), asserts that the
+// anchors and the anchor plane are the same, and returns how many of those
+// pixels have anchors.
+int PixelsWithTheSameAnchors(HostContext* hc, const std::function<void(bool)>& use) {
+  int with_anchors = 0;
+  for (int y = 0; y < hc->height; y += 3) {
+    for (int x = 0; x < hc->width; x += 3) {
+      const int idx = y * hc->width + x;
+      use(false);
+      SearchAnchors(hc->ctx, x, y);
+      const std::vector<int16_t> plain(hc->anchors.begin() + 2 * kNumAnchors * idx,
+                                       hc->anchors.begin() + 2 * kNumAnchors * (idx + 1));
+      const int num_plain = hc->num_anchors[idx];
+      const float depth_plain = hc->anchor_planes[idx].depth;
+      use(true);
+      SearchAnchors(hc->ctx, x, y);
+      EXPECT_EQ(hc->num_anchors[idx], num_plain) << x << ", " << y;
+      for (int a = 0; a < 2 * num_plain; ++a) {
+        EXPECT_EQ(hc->anchors[2 * kNumAnchors * idx + a], plain[a]) << x << ", " << y;
+      }
+      EXPECT_EQ(hc->anchor_planes[idx].depth, depth_plain) << x << ", " << y;
+      with_anchors += num_plain > 0;
+    }
+  }
+  return with_anchors;
+}
+
 // The reliable counts only let the search skip windows and whole sector
 // steps without a reliable pixel: with and without them, every pixel gets
 // the same anchors.
@@ -302,53 +333,11 @@ TEST(SearchAnchors, ReliableCountsChangeNoAnchor) {
   for (bool fallback : {false, true}) {
     hc.ctx.params.edge_aligned_anchors = true;
     hc.ctx.params.anchor_area_fallback = fallback;
-    int with_anchors = 0;
-    for (int y = 0; y < hc.height; y += 3) {
-      for (int x = 0; x < hc.width; x += 3) {
-        const int idx = y * hc.width + x;
-        hc.ctx.state.reliable_counts = nullptr;
-        SearchAnchors(hc.ctx, x, y);
-        const std::vector<int16_t> scanned(hc.anchors.begin() + 2 * kNumAnchors * idx,
-                                           hc.anchors.begin() + 2 * kNumAnchors * (idx + 1));
-        const int num_scanned = hc.num_anchors[idx];
-        hc.ctx.state.reliable_counts = counts.data();
-        SearchAnchors(hc.ctx, x, y);
-        ASSERT_EQ(hc.num_anchors[idx], num_scanned) << x << ", " << y;
-        for (int a = 0; a < 2 * num_scanned; ++a) {
-          ASSERT_EQ(hc.anchors[2 * kNumAnchors * idx + a], scanned[a]) << x << ", " << y;
-        }
-        with_anchors += num_scanned > 0;
-      }
-    }
-    EXPECT_GT(with_anchors, 100);
+    const int with_anchors = PixelsWithTheSameAnchors(&hc, [&](bool with_counts) {
+      hc.ctx.state.reliable_counts = with_counts ? counts.data() : nullptr;
+    });
+    EXPECT_GT(with_anchors, 100) << fallback;
   }
-}
-
-// Searches every third pixel's anchors without and with the areas'
-// counts `areas`, asserts that they and the anchor plane are the same, and
-// returns how many of those pixels have anchors.
-int PixelsWithTheSameAnchors(HostContext* hc, const AreaReliableCounts& areas) {
-  int with_anchors = 0;
-  for (int y = 0; y < hc->height; y += 3) {
-    for (int x = 0; x < hc->width; x += 3) {
-      const int idx = y * hc->width + x;
-      hc->ctx.state.area_reliable_counts = AreaReliableCounts();
-      SearchAnchors(hc->ctx, x, y);
-      const std::vector<int16_t> all(hc->anchors.begin() + 2 * kNumAnchors * idx,
-                                     hc->anchors.begin() + 2 * kNumAnchors * (idx + 1));
-      const int num_all = hc->num_anchors[idx];
-      const float depth_all = hc->anchor_planes[idx].depth;
-      hc->ctx.state.area_reliable_counts = areas;
-      SearchAnchors(hc->ctx, x, y);
-      EXPECT_EQ(hc->num_anchors[idx], num_all) << x << ", " << y;
-      for (int a = 0; a < 2 * num_all; ++a) {
-        EXPECT_EQ(hc->anchors[2 * kNumAnchors * idx + a], all[a]) << x << ", " << y;
-      }
-      EXPECT_EQ(hc->anchor_planes[idx].depth, depth_all) << x << ", " << y;
-      with_anchors += num_all > 0;
-    }
-  }
-  return with_anchors;
 }
 
 // The areas' reliable counts let a search that only p's area may anchor
@@ -389,7 +378,10 @@ TEST(SearchAnchors, AreaReliableCountsChangeNoAnchor) {
   for (bool fallback : {false, true}) {
     hc.ctx.params.edge_aligned_anchors = true;
     hc.ctx.params.anchor_area_fallback = fallback;
-    EXPECT_GT(PixelsWithTheSameAnchors(&hc, tables.View()), 100) << fallback;
+    const int with_anchors = PixelsWithTheSameAnchors(&hc, [&](bool with_areas) {
+      hc.ctx.state.area_reliable_counts = with_areas ? tables.View() : AreaReliableCounts();
+    });
+    EXPECT_GT(with_anchors, 100) << fallback;
   }
 }
 
