@@ -15,7 +15,9 @@ iterations per second: reference pixels times iterations over every pass
 of the schedule (--DvpPatchMatchStereo.list_passes 1), over its wall time.
 With --evaluate it scores the last run's geometric cloud (F1 at 2 cm); with
 --openmvs it times OpenMVS's DensifyPointCloud on the same workspace
-(/work/shared/peers/openmvs/run_openmvs.sh) and the kernel/OpenMVS ratio.
+(/work/shared/peers/openmvs/run_openmvs.sh) and the kernel/OpenMVS ratio,
+and with both it scores each OpenMVS run's cloud too, so that the time
+ratio and the two F1s come from the same run.
 
     benchmark/cpu_speed.py --output /tmp/cpu_speed --repeat 3 --evaluate --openmvs
 
@@ -146,11 +148,16 @@ def run_openmvs(script, workspace, output, colmap, threads):
     return {"status": "ok", "wall": wall, "timing": timing, "peak_rss_mb": rss}
 
 
-def evaluate(evaluator, scene, workspace, log_path):
-    """F1 at 2 cm (percent) of the fused geometric cloud, or None."""
-    report = workspace / "evaluation.json"
+def evaluate(evaluator, scene, workspace, log_path, cloud=None):
+    """F1 at 2 cm (percent) of the workspace's fused geometric cloud, or of
+    `cloud` (another program's, scored against the same scene), or None.
+    Only the cloud's F1 is read: the report's depth-map metrics are always
+    the workspace's maps."""
+    report = (cloud.parent if cloud else workspace) / "evaluation.json"
     command = [evaluator, "--scene_path", scene, "--workspace_path",
                workspace, "--input_type", "geometric", "--output_json", report]
+    if cloud:
+        command += ["--fused_path", cloud]
     code, _, _, _ = run_measured(command, log_path)
     if code != 0 or not report.is_file():
         return None
@@ -195,6 +202,11 @@ def markdown(results):
             rows.append("| %s | kernel / OpenMVS densify | %.2f | | | |" % (
                 name, scene["steps"]["kernel"]["wall"]["median"] /
                 openmvs["densify_wall"]["median"]))
+        if openmvs and openmvs.get("f1_2cm"):
+            f1 = openmvs["f1_2cm"]
+            rows.append("| %s | OpenMVS F1 at 2 cm, median (min-max) | %.2f "
+                        "(%.2f-%.2f) | | | |" % (name, f1["median"], f1["min"],
+                                                 f1["max"]))
     return "\n".join(rows)
 
 
@@ -282,16 +294,25 @@ def main(argv=None):
                                         args.output / "runs" / name /
                                         "evaluate.log")
         if args.openmvs:
-            walls, last = [], None
+            walls, f1s, last = [], [], None
             for repeat in range(args.repeat):
-                last = run_openmvs(args.openmvs_script, workspace,
-                                   args.output / "runs" / name /
-                                   ("openmvs%d" % repeat), colmap,
-                                   args.threads)
+                run_dir = args.output / "runs" / name / ("openmvs%d" % repeat)
+                last = run_openmvs(args.openmvs_script, workspace, run_dir,
+                                   colmap, args.threads)
                 seconds = densify_seconds(last)
                 if seconds is not None:
                     walls.append(seconds)
-                print("%s OpenMVS run %d: %s" % (name, repeat, seconds),
+                # OpenMVS is not deterministic: every run's cloud is scored.
+                f1 = None
+                if args.evaluate and last["status"] == "ok":
+                    f1 = evaluate(args.build / "bin" / "dvp_evaluate", scene,
+                                  workspace, run_dir.parent /
+                                  ("openmvs%d_evaluate.log" % repeat),
+                                  cloud=run_dir / "openmvs.ply")
+                if f1 is not None:
+                    f1s.append(f1)
+                print("%s OpenMVS run %d: %s s, F1 %s" % (name, repeat,
+                                                          seconds, f1),
                       flush=True)
             timing = last.get("timing") or {}
             record["openmvs"] = {"status": last["status"], "timing": timing,
@@ -299,6 +320,8 @@ def main(argv=None):
                                      "densify_peak_rss_mb")}
             if walls:
                 record["openmvs"]["densify_wall"] = summary(walls)
+            if f1s:
+                record["openmvs"]["f1_2cm"] = summary(f1s)
         results["scenes"][name] = record
     results["load_average_end"] = os.getloadavg()
     (args.output / "cpu_speed.json").write_text(
