@@ -258,7 +258,7 @@ DVP_HD bool FitAnchorPlaneRobust(const Intrinsics& K, const float* us, const flo
         equations.Add(us[k] - u, vs[k] - v, t.inverse_depth_d[k]);
         Plane candidate;
         if (!equations.Solve(K, u, v, rays, 1e-9, &candidate)) continue;
-        const float c = -Dot(candidate.n, candidate.depth * rays.ray);  // PlaneOffset
+        const float c = PlaneOffsetAlong(candidate, rays.ray);
         const uint32_t mask = AnchorInliers(t, candidate, c);
         const int inliers = CountBits(mask);
         if (inliers > best_inliers) {

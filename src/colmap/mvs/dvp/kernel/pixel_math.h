@@ -187,9 +187,15 @@ struct InverseDepthNormalEquations {
   }
 };
 
-DVP_HD float PlaneOffset(const Intrinsics& K, const Plane& plane, float u, float v) {
-  const Vec3 X = plane.depth * PixelRay(K, u, v);
+// The plane's offset c0 in n . X = -c0, from its pixel's ray: where many
+// planes are met at one pixel (PixelRays), the ray is computed once.
+DVP_HD float PlaneOffsetAlong(const Plane& plane, const Vec3& ray) {
+  const Vec3 X = plane.depth * ray;
   return -Dot(plane.n, X);
+}
+
+DVP_HD float PlaneOffset(const Intrinsics& K, const Plane& plane, float u, float v) {
+  return PlaneOffsetAlong(plane, PixelRay(K, u, v));
 }
 
 // Depth at pixel (qu, qv) of the plane through pixel (u, v); returns -1 where
