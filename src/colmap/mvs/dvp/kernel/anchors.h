@@ -231,19 +231,13 @@ DVP_HD int CountBits(uint32_t mask) {
   return n;
 }
 
-// Robust plane through the anchors: every triple of anchors proposes the
-// plane through its three points (exhaustively: at most 56 triples), the one
-// with most anchors within `max_rel_residual` relative inverse depth wins, and
-// its inliers are refitted by least squares. A false-reliable anchor with a
-// wrong depth then cannot tilt the plane. At most kNumAnchors anchors (a
-// pixel has no more).
-DVP_HD bool FitAnchorPlaneRobust(const Intrinsics& K, const float* us, const float* vs,
-                                 const float* depths, int n, float u, float v,
-                                 float max_rel_residual, Plane* plane) {
-  if (n > kNumAnchors) n = kNumAnchors;
-  if (n < 3) return false;
-  AnchorFitTerms t;
-  MakeAnchorFitTerms(K, us, vs, depths, n, max_rel_residual, &t);
+// The anchors (a mask) within max_rel_residual of the plane through the
+// triple of anchors with most of them, 0 when no triple gives a plane. Every
+// triple is tried in order, the first with most inliers wins, and the
+// search stops at a triple that every anchor fits (no later one can have
+// more): on a plane, the first. At most 56 triples.
+DVP_HD uint32_t BestTripleInliers(const Intrinsics& K, const float* us, const float* vs, int n,
+                                  float u, float v, const AnchorFitTerms& t) {
   const PixelRays rays = MakePixelRays(K, u, v);
   int best_inliers = 0;
   uint32_t best_mask = 0;
@@ -264,11 +258,27 @@ DVP_HD bool FitAnchorPlaneRobust(const Intrinsics& K, const float* us, const flo
         if (inliers > best_inliers) {
           best_inliers = inliers;
           best_mask = mask;
+          if (inliers == n) return best_mask;
         }
       }
     }
   }
-  if (best_inliers < 3) return false;
+  return best_mask;
+}
+
+// Robust plane through the anchors: the plane of the best triple
+// (BestTripleInliers) refitted to its inliers by least squares. A
+// false-reliable anchor with a wrong depth then cannot tilt the plane. At
+// most kNumAnchors anchors (a pixel has no more).
+DVP_HD bool FitAnchorPlaneRobust(const Intrinsics& K, const float* us, const float* vs,
+                                 const float* depths, int n, float u, float v,
+                                 float max_rel_residual, Plane* plane) {
+  if (n > kNumAnchors) n = kNumAnchors;
+  if (n < 3) return false;
+  AnchorFitTerms t;
+  MakeAnchorFitTerms(K, us, vs, depths, n, max_rel_residual, &t);
+  const uint32_t best_mask = BestTripleInliers(K, us, vs, n, u, v, t);
+  if (CountBits(best_mask) < 3) return false;
   float iu[kNumAnchors], iv[kNumAnchors], id[kNumAnchors];
   int m = 0;
   for (int a = 0; a < n && m < kNumAnchors; ++a) {
