@@ -93,10 +93,21 @@ class Backend {
   virtual PassResult RunPass(const PassProblem& problem) = 0;
 };
 
+// The tiles in which the CPU backend visits a step's pixels, a thread a
+// tile, row by row inside one. Any order computes the same bits: a step
+// writes only its own pixels and reads none that it writes. Tiles keep the
+// source pixels that neighbouring pixels read, their patches' and their
+// anchors', in cache: rows of a 768-pixel image did not.
+struct CpuTiles {
+  int width = 32;
+  int height = 32;
+};
+
 // The CPU backend's loops for the widest instruction set this CPU has
 // (DetectCpuIsa), or for `isa` (std::invalid_argument where it cannot run).
 std::unique_ptr<Backend> CreateCpuBackend(int num_threads);
-std::unique_ptr<Backend> CreateCpuBackend(int num_threads, CpuIsa isa);
+std::unique_ptr<Backend> CreateCpuBackend(int num_threads, CpuIsa isa,
+                                          CpuTiles tiles = CpuTiles());
 
 // Number of usable CUDA devices; 0 when built without CUDA or none present.
 int NumCudaDevices();

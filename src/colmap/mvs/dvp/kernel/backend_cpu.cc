@@ -24,7 +24,7 @@ namespace {
 #define DVP_CPU_HAS_AVX2_LOOPS 1
 #endif
 
-// One step of a pass on one row of pixels.
+// One step of a pass on a span of a row of pixels.
 enum class PixelStep { kInit, kClassify, kSearchAnchors, kUpdate, kFilter };
 
 struct RowStep {
@@ -35,29 +35,32 @@ struct RowStep {
   float* depth = nullptr;       // kFilter writes it
 };
 
-// The per-pixel code of a step over row y (kUpdate: its checkerboard
-// colour only). Inlined into the two compiled copies below.
-__attribute__((always_inline)) inline void RunStepOnRow(const RowStep& s, int y) {
+// The per-pixel code of a step over the pixels [x0, x1) of row y (kUpdate:
+// its checkerboard colour only, the pixels whose x + y has the colour's
+// parity). Inlined into the two compiled copies below.
+__attribute__((always_inline)) inline void RunStepOnRow(const RowStep& s, int y, int x0,
+                                                        int x1) {
   const PassContext& ctx = *s.ctx;
-  const int width = ctx.ref.width;
   switch (s.step) {
     case PixelStep::kInit:
-      for (int x = 0; x < width; ++x) InitPixel(ctx, x, y, s.random_init);
+      for (int x = x0; x < x1; ++x) InitPixel(ctx, x, y, s.random_init);
       break;
     case PixelStep::kClassify:
       // Classification reads planes and masks only, never the flags it writes.
-      for (int x = 0; x < width; ++x) {
+      for (int x = x0; x < x1; ++x) {
         s.reliable[PixelIndex(ctx, x, y)] = ClassifyReliable(ctx, x, y) ? 1 : 0;
       }
       break;
     case PixelStep::kSearchAnchors:
-      for (int x = 0; x < width; ++x) SearchAnchors(ctx, x, y);
+      for (int x = x0; x < x1; ++x) SearchAnchors(ctx, x, y);
       break;
     case PixelStep::kUpdate:
-      for (int x = (y + ctx.params.color) % 2; x < width; x += 2) UpdatePixel(ctx, x, y);
+      for (int x = x0 + ((x0 + y + ctx.params.color) & 1); x < x1; x += 2) {
+        UpdatePixel(ctx, x, y);
+      }
       break;
     case PixelStep::kFilter:
-      for (int x = 0; x < width; ++x) s.depth[PixelIndex(ctx, x, y)] = FilteredDepth(ctx, x, y);
+      for (int x = x0; x < x1; ++x) s.depth[PixelIndex(ctx, x, y)] = FilteredDepth(ctx, x, y);
       break;
   }
 }
@@ -66,15 +69,16 @@ __attribute__((always_inline)) inline void RunStepOnRow(const RowStep& s, int y)
 // into each, so the AVX2 copy holds its own AVX2 build of every function
 // it calls. The functions' out-of-line copies stay baseline, so no AVX2
 // instruction is reachable from the baseline copy.
-using RowFunction = void (*)(const RowStep&, int);
+using RowFunction = void (*)(const RowStep&, int, int, int);
 
-__attribute__((flatten)) void RunStepOnRowBaseline(const RowStep& s, int y) {
-  RunStepOnRow(s, y);
+__attribute__((flatten)) void RunStepOnRowBaseline(const RowStep& s, int y, int x0, int x1) {
+  RunStepOnRow(s, y, x0, x1);
 }
 
 #if DVP_CPU_HAS_AVX2_LOOPS
-__attribute__((target("avx2"), flatten)) void RunStepOnRowAvx2(const RowStep& s, int y) {
-  RunStepOnRow(s, y);
+__attribute__((target("avx2"), flatten)) void RunStepOnRowAvx2(const RowStep& s, int y, int x0,
+                                                              int x1) {
+  RunStepOnRow(s, y, x0, x1);
 }
 #endif
 
@@ -95,8 +99,8 @@ constexpr int64_t kAreaCountEntriesPerPixel = 2;
 
 class CpuExecutor {
  public:
-  CpuExecutor(const PassProblem& problem, int num_threads, RowFunction run_row)
-      : num_threads_(num_threads), run_row_(run_row) {
+  CpuExecutor(const PassProblem& problem, int num_threads, CpuTiles tiles, RowFunction run_row)
+      : num_threads_(num_threads), tiles_(tiles), run_row_(run_row) {
     CheckPassInputSizes(problem);
     const HostImage& ref = *problem.ref_image;
     width_ = ref.width;
@@ -122,23 +126,23 @@ class CpuExecutor {
   void Init(const KernelParams& params, bool random_init) {
     RowStep s = Step(params, PixelStep::kInit);
     s.random_init = random_init;
-    ForAllRows(s);
+    ForAllPixels(s);
   }
   void Classify(const KernelParams& params) {
     RowStep s = Step(params, PixelStep::kClassify);
     s.reliable = reliable_.data();
-    ForAllRows(s);
+    ForAllPixels(s);
   }
   void SearchAnchors(const KernelParams& params) {
     RowStep s = Step(params, PixelStep::kSearchAnchors);
     CountReliable();
-    ForAllRows(s);
+    ForAllPixels(s);
   }
-  void Update(const KernelParams& params) { ForAllRows(Step(params, PixelStep::kUpdate)); }
+  void Update(const KernelParams& params) { ForAllPixels(Step(params, PixelStep::kUpdate)); }
   void Filter(const KernelParams& params) {
     RowStep s = Step(params, PixelStep::kFilter);
     s.depth = depth_.data();
-    ForAllRows(s);
+    ForAllPixels(s);
   }
 
   PassResult TakeResult() {
@@ -209,9 +213,16 @@ class CpuExecutor {
     return s;
   }
 
-  void ForAllRows(const RowStep& s) {
-#pragma omp parallel for schedule(dynamic, 2) num_threads(num_threads_)
-    for (int y = 0; y < height_; ++y) run_row_(s, y);
+  void ForAllPixels(const RowStep& s) {
+    const int tiles_x = (width_ + tiles_.width - 1) / tiles_.width;
+    const int tiles_y = (height_ + tiles_.height - 1) / tiles_.height;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(num_threads_)
+    for (int t = 0; t < tiles_x * tiles_y; ++t) {
+      const int x0 = (t % tiles_x) * tiles_.width, y0 = (t / tiles_x) * tiles_.height;
+      const int x1 = std::min(width_, x0 + tiles_.width);
+      const int y1 = std::min(height_, y0 + tiles_.height);
+      for (int y = y0; y < y1; ++y) run_row_(s, y, x0, x1);
+    }
   }
 
   // The summed-area table of the reliable flags that Classify wrote.
@@ -231,6 +242,7 @@ class CpuExecutor {
   }
 
   int num_threads_;
+  CpuTiles tiles_;
   RowFunction run_row_;
   int width_ = 0, height_ = 0;
   std::vector<Plane> planes_;
@@ -252,8 +264,11 @@ class CpuExecutor {
 class CpuBackend : public Backend {
  public:
   // Refuses an ISA this CPU lacks here, not at the first pass.
-  CpuBackend(int num_threads, CpuIsa isa)
-      : num_threads_(num_threads), isa_(isa), run_row_(RowFunctionFor(isa)) {
+  CpuBackend(int num_threads, CpuIsa isa, CpuTiles tiles)
+      : num_threads_(num_threads), isa_(isa), tiles_(tiles), run_row_(RowFunctionFor(isa)) {
+    if (tiles_.width < 1 || tiles_.height < 1) {
+      throw std::invalid_argument("the CPU backend's tiles need at least one pixel a side");
+    }
 #ifdef _OPENMP
     if (num_threads_ <= 0) num_threads_ = omp_get_max_threads();
 #else
@@ -265,7 +280,7 @@ class CpuBackend : public Backend {
     return "cpu (" + CpuIsaName(isa_) + ", " + std::to_string(num_threads_) + " threads)";
   }
   PassResult RunPass(const PassProblem& problem) override {
-    CpuExecutor exec(problem, num_threads_, run_row_);
+    CpuExecutor exec(problem, num_threads_, tiles_, run_row_);
     RunPassSchedule(&exec, problem.params, problem.random_init);
     return exec.TakeResult();
   }
@@ -273,6 +288,7 @@ class CpuBackend : public Backend {
  private:
   int num_threads_;
   CpuIsa isa_;
+  CpuTiles tiles_;
   RowFunction run_row_;
 };
 
@@ -299,8 +315,8 @@ CpuIsa DetectCpuIsa() {
 
 std::string CpuIsaName(CpuIsa isa) { return isa == CpuIsa::kAvx2 ? "AVX2" : "baseline"; }
 
-std::unique_ptr<Backend> CreateCpuBackend(int num_threads, CpuIsa isa) {
-  return std::make_unique<CpuBackend>(num_threads, isa);
+std::unique_ptr<Backend> CreateCpuBackend(int num_threads, CpuIsa isa, CpuTiles tiles) {
+  return std::make_unique<CpuBackend>(num_threads, isa, tiles);
 }
 
 std::unique_ptr<Backend> CreateCpuBackend(int num_threads) {

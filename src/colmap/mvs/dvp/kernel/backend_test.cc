@@ -112,6 +112,20 @@ TEST(CpuBackend, ResultDoesNotDependOnTheThreadCount) {
   EXPECT_GT(PixelsWithAnchors(one), 0);
 }
 
+// The pixels' order must not change a bit either (each step writes only
+// its own pixels and reads none it writes): one-pixel tiles, tiles that do
+// not divide the image (120 x 90), and whole rows against the default's.
+TEST(CpuBackend, TilesDoNotChangeABit) {
+  Scene scene;
+  const PassResult tiled = CreateCpuBackend(3, DetectCpuIsa())->RunPass(scene.problem);
+  for (const CpuTiles tiles : {CpuTiles{1, 1}, CpuTiles{7, 5}, CpuTiles{kWidth, 1}}) {
+    const PassResult other = CreateCpuBackend(3, DetectCpuIsa(), tiles)->RunPass(scene.problem);
+    EXPECT_EQ(PixelsThatDiffer(tiled, other), 0) << tiles.width << " x " << tiles.height;
+  }
+  EXPECT_GT(PixelsWithAnchors(tiled), 0);
+  EXPECT_THROW(CreateCpuBackend(1, DetectCpuIsa(), CpuTiles{0, 4}), std::invalid_argument);
+}
+
 // The AVX2 loops are the baseline's code with wider vectors and nothing
 // contracted into FMA (cpu_isa.h), so a CPU with AVX2 computes what one
 // without it does, to the bit.
