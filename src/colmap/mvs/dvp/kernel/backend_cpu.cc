@@ -214,13 +214,15 @@ class CpuExecutor {
   }
 
   void ForAllPixels(const RowStep& s) {
-    const int tiles_x = (width_ + tiles_.width - 1) / tiles_.width;
-    const int tiles_y = (height_ + tiles_.height - 1) / tiles_.height;
+    // A tile larger than the image is the image (and no sum below overflows).
+    const int tile_w = std::min(tiles_.width, width_), tile_h = std::min(tiles_.height, height_);
+    const int tiles_x = (width_ + tile_w - 1) / tile_w;
+    const int tiles_y = (height_ + tile_h - 1) / tile_h;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(num_threads_)
     for (int t = 0; t < tiles_x * tiles_y; ++t) {
-      const int x0 = (t % tiles_x) * tiles_.width, y0 = (t / tiles_x) * tiles_.height;
-      const int x1 = std::min(width_, x0 + tiles_.width);
-      const int y1 = std::min(height_, y0 + tiles_.height);
+      const int x0 = (t % tiles_x) * tile_w, y0 = (t / tiles_x) * tile_h;
+      const int x1 = std::min(width_, x0 + tile_w);
+      const int y1 = std::min(height_, y0 + tile_h);
       for (int y = y0; y < y1; ++y) run_row_(s, y, x0, x1);
     }
   }

@@ -1,6 +1,8 @@
 // Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // One pass of each backend on an analytic scene: a slanted textured plane
 // seen by a reference and two source cameras.
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "colmap/mvs/dvp/kernel/backend.h"
@@ -114,11 +116,13 @@ TEST(CpuBackend, ResultDoesNotDependOnTheThreadCount) {
 
 // The pixels' order must not change a bit either (each step writes only
 // its own pixels and reads none it writes): one-pixel tiles, tiles that do
-// not divide the image (120 x 90), and whole rows against the default's.
+// not divide the image (120 x 90), and whole rows (also as tiles wider
+// than any image) against the default's.
 TEST(CpuBackend, TilesDoNotChangeABit) {
   Scene scene;
   const PassResult tiled = CreateCpuBackend(3, DetectCpuIsa())->RunPass(scene.problem);
-  for (const CpuTiles tiles : {CpuTiles{1, 1}, CpuTiles{7, 5}, CpuTiles{kWidth, 1}}) {
+  for (const CpuTiles tiles : {CpuTiles{1, 1}, CpuTiles{7, 5}, CpuTiles{kWidth, 1},
+                               CpuTiles{std::numeric_limits<int>::max(), 1}}) {
     const PassResult other = CreateCpuBackend(3, DetectCpuIsa(), tiles)->RunPass(scene.problem);
     EXPECT_EQ(PixelsThatDiffer(tiled, other), 0) << tiles.width << " x " << tiles.height;
   }
