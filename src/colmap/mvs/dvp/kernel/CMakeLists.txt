@@ -32,7 +32,7 @@ if(DVP_TESTS_ENABLED)
   dvp_add_test(dvp_kernel_math_test
     SRCS pixel_math_test.cc pixel_offsets_test.cc matching_cost_test.cc epipolar_test.cc anchors_test.cc
          view_selection_test.cc pixel_update_test.cc geometry_priors_test.cc device_memory_test.cc fitted_normals_test.cc
-         area_count_tables_test.cc
+         area_count_tables_test.cc anchor_blocks_test.cc
     LINK_LIBS colmap_dvp_kernel)
   dvp_add_test(dvp_kernel_backend_test
     SRCS backend_test.cc planar_prior_test.cc occlusion_edge_test.cc sphere_on_table_test.cc

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "colmap/mvs/dvp/kernel/anchor_blocks.h"
 #include "colmap/mvs/dvp/kernel/area_count_tables.h"
 #include "colmap/mvs/dvp/kernel/backend.h"
 #include "colmap/mvs/dvp/kernel/cpu_isa.h"
@@ -25,7 +26,7 @@ namespace {
 #endif
 
 // One step of a pass on a span of a row of pixels.
-enum class PixelStep { kInit, kClassify, kSearchAnchors, kUpdate, kFilter };
+enum class PixelStep { kInit, kClassify, kSearchAnchors, kShareAnchors, kUpdate, kFilter };
 
 struct RowStep {
   PixelStep step = PixelStep::kInit;
@@ -52,7 +53,10 @@ __attribute__((always_inline)) inline void RunStepOnRow(const RowStep& s, int y,
       }
       break;
     case PixelStep::kSearchAnchors:
-      for (int x = x0; x < x1; ++x) SearchAnchors(ctx, x, y);
+      for (int x = x0; x < x1; ++x) SearchAnchorsStep(ctx, x, y);
+      break;
+    case PixelStep::kShareAnchors:
+      for (int x = x0; x < x1; ++x) ShareAnchorsStep(ctx, x, y);
       break;
     case PixelStep::kUpdate:
       for (int x = x0 + ((x0 + y + ctx.params.color) & 1); x < x1; x += 2) {
@@ -137,6 +141,10 @@ class CpuExecutor {
     RowStep s = Step(params, PixelStep::kSearchAnchors);
     CountReliable();
     ForAllPixels(s);
+  }
+  // After SearchAnchors, whose reliable counts it keeps.
+  void ShareAnchors(const KernelParams& params) {
+    ForAllPixels(Step(params, PixelStep::kShareAnchors));
   }
   void Update(const KernelParams& params) { ForAllPixels(Step(params, PixelStep::kUpdate)); }
   void Filter(const KernelParams& params) {

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "colmap/mvs/dvp/kernel/anchor_blocks.h"
 #include "colmap/mvs/dvp/kernel/backend.h"
 #include "colmap/mvs/dvp/kernel/device_memory.h"
 #include "colmap/mvs/dvp/kernel/pass_schedule.h"
@@ -123,7 +124,13 @@ __global__ void ClassifyKernel(PassContext ctx) {
 __global__ void AnchorKernel(PassContext ctx) {
   const int x = blockIdx.x * blockDim.x + threadIdx.x;
   const int y = blockIdx.y * blockDim.y + threadIdx.y;
-  if (x < ctx.ref.width && y < ctx.ref.height) SearchAnchors(ctx, x, y);
+  if (x < ctx.ref.width && y < ctx.ref.height) SearchAnchorsStep(ctx, x, y);
+}
+
+__global__ void ShareAnchorsKernel(PassContext ctx) {
+  const int x = blockIdx.x * blockDim.x + threadIdx.x;
+  const int y = blockIdx.y * blockDim.y + threadIdx.y;
+  if (x < ctx.ref.width && y < ctx.ref.height) ShareAnchorsStep(ctx, x, y);
 }
 
 // Threads cover one checkerboard colour: thread column i of row y is pixel
@@ -177,6 +184,11 @@ class CudaExecutor {
     ctx_.params = params;
     AnchorKernel<<<Grid(width_), Block()>>>(ctx_);
     Sync("anchor search");
+  }
+  void ShareAnchors(const KernelParams& params) {
+    ctx_.params = params;
+    ShareAnchorsKernel<<<Grid(width_), Block()>>>(ctx_);
+    Sync("anchor sharing");
   }
   void Update(const KernelParams& params) {
     ctx_.params = params;

@@ -2,6 +2,7 @@
 // One pass of each backend on an analytic scene: a slanted textured plane
 // seen by a reference and two source cameras.
 #include <limits>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -104,14 +105,23 @@ int PixelsWithAnchors(const PassResult& r) {
 // Every step writes only its own pixel (Update only one checkerboard colour)
 // and draws from a per-pixel random stream, so the thread count must not
 // change a single bit. A step that read a pixel written in the same step
-// would make the result depend on the thread interleaving.
+// would make the result depend on the thread interleaving. With anchor
+// blocks, the followers' step reads the leaders' anchors, written in the
+// step before.
 TEST(CpuBackend, ResultDoesNotDependOnTheThreadCount) {
   Scene scene;
-  const PassResult one = CreateCpuBackend(1)->RunPass(scene.problem);
-  const PassResult four = CreateCpuBackend(4)->RunPass(scene.problem);
-  EXPECT_EQ(PixelsThatDiffer(one, four), 0);
-  // The anchor steps ran, so they are covered too.
-  EXPECT_GT(PixelsWithAnchors(one), 0);
+  std::vector<PassResult> by_block;
+  for (int block : {1, 2}) {
+    scene.problem.params.anchor_share_block = block;
+    const PassResult one = CreateCpuBackend(1)->RunPass(scene.problem);
+    const PassResult four = CreateCpuBackend(4)->RunPass(scene.problem);
+    EXPECT_EQ(PixelsThatDiffer(one, four), 0) << block;
+    // The anchor steps ran, so they are covered too.
+    EXPECT_GT(PixelsWithAnchors(one), 0) << block;
+    by_block.push_back(one);
+  }
+  // The blocks reached the pass: shared anchors change the result.
+  EXPECT_GT(PixelsThatDiffer(by_block[0], by_block[1]), 0);
 }
 
 // The pixels' order must not change a bit either (each step writes only
@@ -178,6 +188,17 @@ TEST(CudaBackend, AgreesWithTheCpuBackend) {
   // The estimate the backend checks against free memory is what it took.
   EXPECT_EQ(gpu.device_bytes, PassDeviceBytes(scene.problem));
   EXPECT_EQ(cpu.device_bytes, 0u);
+  // Anchor blocks: the CUDA backend's two anchor steps are the CPU's.
+  scene.problem.params.anchor_share_block = 2;
+  const PassResult cpu_blocks = CreateCpuBackend(-1)->RunPass(scene.problem);
+  const PassResult gpu_blocks = CreateCudaBackend(0)->RunPass(scene.problem);
+  int agree_blocks = 0;
+  for (size_t i = 0; i < cpu_blocks.planes.size(); ++i) {
+    agree_blocks += std::fabs(cpu_blocks.planes[i].depth - gpu_blocks.planes[i].depth) <=
+                    0.01f * cpu_blocks.planes[i].depth;
+  }
+  EXPECT_GT(static_cast<double>(agree_blocks) / cpu_blocks.planes.size(), 0.9);
+  EXPECT_GT(scene.FractionCorrect(gpu_blocks.planes), 0.9);
   const std::string description = CreateCudaBackend(0)->Describe();
   std::printf("%s\n", description.c_str());
   EXPECT_NE(description.find("stack frame"), std::string::npos);

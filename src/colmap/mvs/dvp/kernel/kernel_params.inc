@@ -91,6 +91,14 @@ DVP_OPTION(int, cost_anchors, 4, 1, kNumAnchors, "",
 // The controller fills in half the long side per scale.
 DVP_OPTION(int, anchor_max_radius, -1, kNoLimit, kNoLimit, "px",
            "how far the anchor search reaches, at the current scale; <= 0: half the long side")
+// Ours, for speed (kernel/anchor_blocks.h says how). 1 by default: blocks
+// of 2 cost 0.6 points on the default suite with the other defaults; with
+// the fastest options they cut a third of a pass at 768x480 for 0.2 to 0.4
+// points (benchmark/RESULTS.md, 21 December, seventh part).
+DVP_OPTION(int, anchor_share_block, 1, 1, 4, "px",
+           "ours: the anchor search runs once per block of this many pixels a side, whose "
+           "unreliable pixels of the same area share the anchors; 1: every pixel searches "
+           "(the paper's)")
 // The paper does not say; see AnchorOutsideSource (pass_context.h).
 DVP_OPTION(int, anchor_outside_source, 0, 0, 2, "",
            "an anchor patch the plane warps out of a source image: 0 costs the maximum (APD), "

@@ -1,7 +1,7 @@
 // Copyright (c) 2026, the colmap-dvp authors. BSD 3-Clause License, see LICENSE.
 // The order of the steps of one pass, written once for both backends. An
-// executor provides Init, Classify, SearchAnchors, Update and Filter over all
-// pixels (Update over one checkerboard colour).
+// executor provides Init, Classify, SearchAnchors, ShareAnchors, Update and
+// Filter over all pixels (Update over one checkerboard colour).
 #pragma once
 
 #include "colmap/mvs/dvp/kernel/pass_context.h"
@@ -23,6 +23,7 @@ void RunPassSchedule(Executor* exec, KernelParams params, bool random_init) {
     if (params.use_anchors && (it > 0 || !random_init)) {
       exec->Classify(params);
       exec->SearchAnchors(params);
+      if (params.anchor_share_block > 1) exec->ShareAnchors(params);
     }
     for (int color = 0; color < 2; ++color) {
       params.color = color;

@@ -42,6 +42,7 @@ void ApplyPaperConfiguration(RunSettings* s) {
   s->kernel.depth_range_from_prior = false;
   s->kernel.depth_fitted_normals = false;
   s->kernel.cost_anchors = kNumAnchors;
+  s->kernel.anchor_share_block = 1;
   s->kernel.filter_min_num_consistent = kPaperFilterMinConsistentViews;
   s->kernel.filter_max_cost = kPaperFilterMaxCost;
 }

@@ -111,6 +111,7 @@ TEST(RunSettings, PaperConfigurationTurnsOurComponentsOff) {
   options.kernel.area_aware_patches = true;
   options.kernel.prior_depth_patches = true;
   options.kernel.filter_min_num_consistent = 2;
+  options.kernel.anchor_share_block = 3;
   RunSettings s = ResolveRunSettings(options, true);
   EXPECT_TRUE(s.kernel.anchor_area_fallback && s.kernel.area_aware_patches &&
               s.kernel.depth_range_from_prior && s.kernel.depth_fitted_normals);
@@ -125,6 +126,7 @@ TEST(RunSettings, PaperConfigurationTurnsOurComponentsOff) {
   EXPECT_NE(options.kernel.filter_max_cost, kPaperFilterMaxCost);
   EXPECT_EQ(s.kernel.cost_anchors, kNumAnchors);  // every anchor, as the paper
   EXPECT_NE(options.kernel.cost_anchors, kNumAnchors);
+  EXPECT_EQ(s.kernel.anchor_share_block, 1);  // every pixel searches, as the paper
   EXPECT_FALSE(s.init_from_prior_depth || s.reads_prior_depth);
   // The paper's own components stay as the options say.
   EXPECT_TRUE(s.kernel.edge_aligned_anchors && s.kernel.visibility_aware_anchors);

@@ -22,7 +22,8 @@ DVP_SWITCH(paper_configuration, false,
            "1: the paper's configuration, whatever the options say: our components "
            "(`init_from_prior_depth`, `depth_range_from_prior`, `anchor_area_fallback`, "
            "`area_aware_patches`, `prior_depth_patches`, `planar_prior_weight`, "
-           "`depth_fitted_normals`, `cost_anchors` (then 8: every anchor), and the priors' "
+           "`depth_fitted_normals`, `cost_anchors` (then 8: every anchor), "
+           "`anchor_share_block` (then 1: every pixel searches), and the priors' "
            "`cross_view_weight`) off, the filter at `filter_min_num_consistent 1` and "
            "`filter_max_cost 0.8`")
 
