@@ -50,14 +50,12 @@ DVP_HD bool TakeLeaderAnchors(const PassContext& ctx, int x, int y) {
   const PixelOffset idx = PixelIndex(ctx, x, y), lidx = PixelIndex(ctx, lx, ly);
   if (!p.use_anchors || ctx.state.reliable[idx] || ctx.state.reliable[lidx]) return false;
   if (!AnchorRulesMatch(ctx, lx, ly, x, y)) return false;
+  // StoreAnchor gives each anchor the leader's view mask: the view masks
+  // do not change between the two steps.
   const int num = ctx.state.num_anchors[lidx];
+  const int16_t* leader_anchors = ctx.state.anchors + AnchorCoordinatesOffset(lidx);
   for (int a = 0; a < num; ++a) {
-    ctx.state.anchors[AnchorCoordinatesOffset(idx) + 2 * a] =
-        ctx.state.anchors[AnchorCoordinatesOffset(lidx) + 2 * a];
-    ctx.state.anchors[AnchorCoordinatesOffset(idx) + 2 * a + 1] =
-        ctx.state.anchors[AnchorCoordinatesOffset(lidx) + 2 * a + 1];
-    ctx.state.anchor_masks[AnchorMasksOffset(idx) + a] =
-        ctx.state.anchor_masks[AnchorMasksOffset(lidx) + a];
+    StoreAnchor(ctx, idx, a, leader_anchors[2 * a], leader_anchors[2 * a + 1]);
   }
   ctx.state.num_anchors[idx] = static_cast<uint8_t>(num);
   Plane plane = ctx.state.anchor_planes[lidx];
